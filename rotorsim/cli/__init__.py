@@ -1,0 +1,67 @@
+"""The ``rotorsim`` command line.
+
+Each subcommand is one module ``rotorsim/cli/cmd_<name>.py`` defining
+``add_parser(subparsers)``, which registers the subcommand and sets
+``func=run`` on it.  Modules are discovered, so adding a command touches no
+shared file.  Exit status: 0 success, 2 refused input, 1 internal error.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import pkgutil
+import sys
+import traceback
+
+from ..errors import InputError
+
+EXIT_OK, EXIT_INTERNAL, EXIT_INPUT = 0, 1, 2
+
+
+def _command_modules():
+    pkg = importlib.import_module(__name__)
+    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda i: i.name):
+        if info.name.startswith("cmd_"):
+            yield importlib.import_module(f"{__name__}.{info.name}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="rotorsim",
+        description="Rotordynamics of rotor-bearing systems with active vibration control.")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for module in _command_modules():
+        module.add_parser(sub)
+    return parser
+
+
+def report_input_error(err: InputError) -> None:
+    for problem in err.problems:
+        print(f"rotorsim: error: {problem.message()}", file=sys.stderr)
+
+
+def main(argv: list[str] | None = None) -> int:
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    parser = build_parser()
+    args = parser.parse_args(argv)  # argparse itself exits 2 on bad usage
+    try:
+        return int(args.func(args) or 0)
+    except InputError as err:
+        report_input_error(err)
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("rotorsim: interrupted", file=sys.stderr)
+        return EXIT_INTERNAL
+    except Exception as err:  # an internal error: say so plainly, trace only on request
+        if args.debug:
+            traceback.print_exc()
+        print(f"rotorsim: internal error: {type(err).__name__}: {err}"
+              " (rerun with --debug for the traceback)", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+def entry() -> None:
+    sys.exit(main())

@@ -1,0 +1,61 @@
+"""Errors for refused input.
+
+Every refusal of user input (a rig file, a measurement file, actuator parameters,
+command-line values) is an :class:`InputError` carrying one :class:`Problem` per
+thing that is wrong.  The command line prints each problem on its own line and
+exits with status 2; nothing numeric happens before the input is accepted.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with an input.
+
+    Parameters
+    ----------
+    key_path : str
+        Where it is, e.g. ``bearings[1].kxx.value``.
+    value : object
+        The value found (``None`` when the key is missing).
+    expected : str
+        What was expected, in words.
+    source : str
+        The file (or other source) the value came from.
+    """
+
+    key_path: str
+    value: object
+    expected: str
+    source: str = ""
+
+    def message(self) -> str:
+        where = f"{self.source}: " if self.source else ""
+        found = "missing" if self.value is _MISSING else f"found {self.value!r}"
+        return f"{where}{self.key_path}: {found}; expected {self.expected}"
+
+
+class _Missing:
+    def __repr__(self) -> str:  # pragma: no cover - only seen in messages
+        return "<missing>"
+
+
+_MISSING = _Missing()
+MISSING = _MISSING  # public alias: the value of a Problem whose key is absent
+
+
+class InputError(Exception):
+    """Input refused, with one :class:`Problem` per issue found."""
+
+    def __init__(self, problems: list[Problem]):
+        self.problems = list(problems)
+        super().__init__("\n".join(p.message() for p in self.problems))
+
+    def with_source(self, source: str) -> "InputError":
+        """Return a copy whose problems name ``source`` where they named none."""
+        return InputError([
+            p if p.source else Problem(p.key_path, p.value, p.expected, source)
+            for p in self.problems
+        ])

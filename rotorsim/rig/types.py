@@ -1,0 +1,197 @@
+"""The validated rig: plain dataclasses in SI units, no numerics.
+
+A :class:`Rig` is what the loader returns once a rig file has passed every check
+of ``rig-format.md``; everything downstream (mesh, elements, analyses) reads only
+these objects, never YAML.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+BEAM_THEORIES = ("timoshenko", "rayleigh", "euler")
+BEARING_COEFFICIENTS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
+DIRECTIONS = ("x", "y", "-x", "-y")
+
+
+@dataclass(frozen=True)
+class Material:
+    name: str
+    E: float
+    G: float
+    rho: float
+
+    @property
+    def nu(self) -> float:
+        return self.E / (2.0 * self.G) - 1.0
+
+
+@dataclass(frozen=True)
+class Section:
+    """A uniform length of shaft, split into ``elements`` equal elements."""
+
+    length: float
+    od: float
+    id: float
+    material: Material
+    elements: int = 1
+    shear_coefficient: float | None = None
+
+
+@dataclass(frozen=True)
+class Disk:
+    name: str
+    x: float
+    mass: float
+    Ip: float
+    Id: float
+
+
+@dataclass(frozen=True)
+class Coefficient:
+    """A bearing coefficient: constant, or tabulated over speed.
+
+    Between table points the value is interpolated linearly; outside the table it
+    is held at the end values.
+    """
+
+    value: float | tuple[float, ...]
+    speed_rpm: tuple[float, ...] | None = None
+
+    @property
+    def is_constant(self) -> bool:
+        return self.speed_rpm is None
+
+    def at(self, speed_rpm):
+        """Value at ``speed_rpm`` (scalar or array)."""
+        if self.speed_rpm is None:
+            return np.full(np.shape(speed_rpm), float(self.value)) if np.ndim(speed_rpm) else float(self.value)
+        out = np.interp(speed_rpm, self.speed_rpm, self.value)
+        return float(out) if np.ndim(out) == 0 else out
+
+
+ZERO = Coefficient(0.0)
+
+
+@dataclass(frozen=True)
+class Housing:
+    """A bearing housing: a lumped mass with x and y DOFs, tied to ground."""
+
+    mass: float
+    coefficients: dict[str, Coefficient] = field(default_factory=dict)
+
+    def coefficient(self, key: str) -> Coefficient:
+        return self.coefficients.get(key, ZERO)
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """Linear support between a shaft station and ground (or its housing)."""
+
+    name: str
+    x: float
+    coefficients: dict[str, Coefficient] = field(default_factory=dict)
+    housing: Housing | None = None
+
+    def coefficient(self, key: str) -> Coefficient:
+        return self.coefficients.get(key, ZERO)
+
+    @property
+    def speed_dependent(self) -> bool:
+        own = any(not c.is_constant for c in self.coefficients.values())
+        hous = self.housing is not None and any(
+            not c.is_constant for c in self.housing.coefficients.values())
+        return own or hous
+
+
+@dataclass(frozen=True)
+class Support:
+    """Project extension: an ideal constraint of lateral motion at a station."""
+
+    x: float
+    fix: tuple[str, ...]  # subset of ("x", "y", "rx", "ry")
+
+
+@dataclass(frozen=True)
+class Imbalance:
+    x: float
+    amount: float  # kg m
+    phase_deg: float = 0.0
+
+
+@dataclass(frozen=True)
+class Station:
+    """Where a sensor or actuator sits: a shaft position or a bearing's housing."""
+
+    x: float | None = None
+    housing: str | None = None  # bearing name, for ``on: housing:<name>``
+
+    def describe(self) -> str:
+        return f"housing:{self.housing}" if self.housing is not None else f"x={self.x:g}"
+
+
+@dataclass(frozen=True)
+class Sensor:
+    name: str
+    station: Station
+    direction: str
+    gain: float = 1.0
+    bandwidth_hz: float | None = None
+
+
+@dataclass(frozen=True)
+class ActuatorSpec:
+    """An actuator as the rig file gives it; ``model`` is the plug-in instance."""
+
+    name: str
+    type: str
+    station: Station
+    direction: str
+    params: dict[str, Any]
+    model: Any = None
+
+
+@dataclass(frozen=True)
+class Loop:
+    sensor: str
+    actuator: str
+    gain: float = 1.0
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """The controller as the rig file gives it (type plus its own keys)."""
+
+    type: str
+    params: dict[str, Any]
+    loops: tuple[Loop, ...] = ()
+
+
+@dataclass(frozen=True)
+class Rig:
+    name: str
+    materials: dict[str, Material]
+    shaft: tuple[Section, ...]
+    description: str = ""
+    beam: str = "timoshenko"
+    disks: tuple[Disk, ...] = ()
+    bearings: tuple[Bearing, ...] = ()
+    supports: tuple[Support, ...] = ()
+    imbalance: tuple[Imbalance, ...] = ()
+    sensors: tuple[Sensor, ...] = ()
+    actuators: tuple[ActuatorSpec, ...] = ()
+    controller: ControllerSpec | None = None
+    analysis: dict[str, dict[str, Any]] = field(default_factory=dict)
+    source: str = ""
+
+    @property
+    def length(self) -> float:
+        return float(sum(s.length for s in self.shaft))
+
+    def bearing(self, name: str) -> Bearing:
+        for b in self.bearings:
+            if b.name == name:
+                return b
+        raise KeyError(name)
