@@ -1,0 +1,163 @@
+"""Damped complex modes of M q'' + (C + Omega G) q' + K q = 0.
+
+Small models: dense eigenvalues of the first-order system.  Large models: ARPACK
+in shift-invert mode on the first-order pencil, which needs only a band LU of
+K + sigma D + sigma^2 M (n x n, real), never a 2n x 2n factorization.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigs
+
+from ..fe.assembly import GlobalMatrices
+from ..fe.banded import BandLU, band_to_sparse
+
+DENSE_LIMIT = 240   # free DOFs up to which a dense eig of everything is cheaper
+RPM = 2.0 * np.pi / 60.0
+
+
+@dataclass
+class ModeSet:
+    """Oscillatory modes at one speed, ascending damped frequency."""
+
+    speed_rpm: float
+    eigenvalues: np.ndarray   # (n_modes,) complex, Im > 0
+    shapes: np.ndarray        # (n_free, n_modes) complex displacement shapes
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return self.eigenvalues.imag / (2 * np.pi)
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        return -self.eigenvalues.real / np.abs(self.eigenvalues)
+
+    @property
+    def log_dec(self) -> np.ndarray:
+        return -2 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
+
+
+def system_at(mats: GlobalMatrices, speed_rpm: float):
+    """Band-stored M, K and D = C + Omega G at one speed."""
+    K, C = mats.stiffness_damping_at(speed_rpm)
+    return mats.M, K, C + speed_rpm * RPM * mats.G
+
+
+def _dense_modes(M, K, D, bw):
+    Md, Kd, Dd = (band_to_sparse(a, bw).toarray() for a in (M, K, D))
+    n = Md.shape[0]
+    cho = sla.cho_factor(Md)
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -sla.cho_solve(cho, Kd)
+    A[n:, n:] = -sla.cho_solve(cho, Dd)
+    lam, vec = sla.eig(A)
+    return lam, vec[:n]
+
+
+def _sparse_modes(M, K, D, bw, count, sigma=0.0):
+    n = M.shape[1]
+    Ms, Ds = band_to_sparse(M, bw), band_to_sparse(D, bw)
+    S = K + sigma * D + sigma**2 * M
+    try:
+        lu = BandLU(S, bw)
+    except np.linalg.LinAlgError:
+        # singular stiffness (a free-free rotor): shift off the rigid-body modes
+        scale = np.sqrt(np.max(np.abs(K[bw])) / np.max(np.abs(M[bw])))
+        return _sparse_modes(M, K, D, bw, count, sigma=-1e-3 * scale)
+
+    def op(z):
+        c, d = z[:n], Ms @ z[n:]
+        a = lu.solve(-(d + Ds @ c + sigma * (Ms @ c)))
+        return np.concatenate([a, c + sigma * a])
+
+    k = min(2 * count + 6, 2 * n - 2)
+    ncv = min(2 * n, max(2 * k + 1, 40))
+    A = LinearOperator((2 * n, 2 * n), matvec=op, dtype=float)
+    try:
+        mu, vec = eigs(A, k=k, which="LM", ncv=ncv, tol=1e-12, maxiter=20 * n)
+    except ArpackNoConvergence as err:
+        mu, vec = err.eigenvalues, err.eigenvectors
+    return sigma + 1.0 / mu, vec[:n]
+
+
+def _normalize(shapes, trans):
+    """Scale each shape so its largest translation is 1 (real, positive)."""
+    idx = np.argmax(np.abs(shapes[trans]), axis=0)
+    ref = shapes[trans][idx, np.arange(shapes.shape[1])]
+    return shapes / ref
+
+
+def whirl_fractions(shapes: np.ndarray, xdofs: np.ndarray, ydofs: np.ndarray):
+    """Forward and backward whirl radii at every node, (n_nodes, n_modes) each.
+
+    q_x + i q_y = r_f e^{i w t} + r_b e^{-i w t}, r_f = |X + iY| / 2, r_b = |X - iY| / 2.
+    """
+    X, Y = shapes[xdofs], shapes[ydofs]
+    return np.abs(X + 1j * Y) / 2, np.abs(X - 1j * Y) / 2
+
+
+def classify_whirl(shapes, xdofs, ydofs, tol=1e-3) -> list[str]:
+    """'forward', 'backward' or 'mixed' for each mode."""
+    rf, rb = whirl_fractions(shapes, xdofs, ydofs)
+    big = np.maximum(rf, rb) > tol * np.max(np.maximum(rf, rb), axis=0, keepdims=True)
+    out = []
+    for m in range(shapes.shape[1]):
+        d = (rf[:, m] - rb[:, m])[big[:, m]]
+        scale = np.max(np.abs(np.concatenate([rf[:, m], rb[:, m]])))
+        if np.all(d > tol * scale):
+            out.append("forward")
+        elif np.all(d < -tol * scale):
+            out.append("backward")
+        else:
+            out.append("mixed")
+    return out
+
+
+def _split_degenerate(lam, shapes, xdofs, ydofs, rtol=1e-6):
+    """Turn each pair of equal eigenvalues into one forward and one backward mode.
+
+    An isotropic rotor at rest has double eigenvalues whose eigenvectors are any
+    basis of the pair's plane; the circular (forward, backward) basis is the one a
+    rotordynamicist reads.  Within span{a, b} the extremes of the forward fraction
+    solve a 2 x 2 Hermitian generalized eigenproblem.
+    """
+    i = 0
+    while i < lam.size - 1:
+        if abs(lam[i + 1] - lam[i]) <= rtol * abs(lam[i]):
+            V = shapes[:, i:i + 2]
+            P = V[xdofs] + 1j * V[ydofs]
+            Q = V[xdofs] - 1j * V[ydofs]
+            F = P.conj().T @ P
+            B = Q.conj().T @ Q
+            w, c = sla.eigh(F, F + B)
+            shapes[:, i:i + 2] = V @ c  # ascending forward fraction: backward, forward
+            i += 2
+        else:
+            i += 1
+    return shapes
+
+
+def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydofs,
+                 method: str = "auto") -> ModeSet:
+    """The ``count`` lowest oscillatory modes at ``speed_rpm``.
+
+    ``xdofs``/``ydofs`` index the translational DOFs (in ``mats``' numbering) used
+    to normalize shapes and to split degenerate pairs.
+    """
+    M, K, D = system_at(mats, speed_rpm)
+    if method == "dense" or (method == "auto" and mats.n <= DENSE_LIMIT):
+        lam, vec = _dense_modes(M, K, D, mats.bw)
+    else:
+        lam, vec = _sparse_modes(M, K, D, mats.bw, count)
+    osc = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
+    lam, vec = lam[osc], vec[:, osc]
+    order = np.argsort(lam.imag)
+    lam, vec = lam[order][:count], vec[:, order][:, :count]
+    trans = np.concatenate([xdofs, ydofs])
+    vec = _normalize(vec, trans)
+    vec = _split_degenerate(lam, vec, xdofs, ydofs)
+    return ModeSet(speed_rpm=float(speed_rpm), eigenvalues=lam, shapes=_normalize(vec, trans))
