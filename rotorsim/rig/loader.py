@@ -1,0 +1,199 @@
+"""Reading rig files: YAML text -> checked :class:`~rotorsim.rig.types.Rig`.
+
+Everything that can be wrong with a rig file (it is missing, it is not YAML,
+a key is misspelt, a number is negative, a sensor names a bearing that does not
+exist) becomes a :class:`~rotorsim.errors.Problem`; all of them are collected
+and raised together as one :class:`~rotorsim.errors.InputError`, so a user
+fixes a file in one round instead of one error per run.
+"""
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+import yaml
+
+from ..errors import MISSING, InputError, Problem
+from .types import BEAM_THEORIES, Rig
+from .validate import Checker
+from .validate_control import check_actuators, check_analysis, check_controller, check_sensors
+from .validate_rotor import (check_bearings, check_disks, check_imbalance, check_materials,
+                             check_shaft, check_supports)
+
+TOP_LEVEL_KEYS = ("name", "description", "beam", "materials", "shaft", "disks", "bearings",
+                  "supports", "imbalance", "sensors", "actuators", "controller", "analysis")
+
+_BOOL_TAG = "tag:yaml.org,2002:bool"
+
+
+class _RigYamlLoader(yaml.SafeLoader):
+    """Safe YAML loader with two rig-file fixes.
+
+    * Only ``true``/``false`` are booleans.  YAML 1.1 also reads ``on``, ``off``,
+      ``yes`` and ``no`` as booleans, which would turn the rig key ``on:`` into
+      ``True``.
+    * A key given twice in one mapping is recorded (PyYAML silently keeps the
+      last one, which hides a copy-paste mistake such as two ``kxx``).
+    """
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.duplicates: list[tuple[str, int, int]] = []
+
+    def construct_mapping(self, node, deep=False):
+        first_line: dict = {}
+        for key_node, _ in node.value:
+            if isinstance(key_node, yaml.ScalarNode) and key_node.value != "<<":
+                line = key_node.start_mark.line + 1
+                if key_node.value in first_line:
+                    self.duplicates.append((key_node.value, line, first_line[key_node.value]))
+                else:
+                    first_line[key_node.value] = line
+        return super().construct_mapping(node, deep=deep)
+
+
+_RigYamlLoader.yaml_implicit_resolvers = {
+    first: [(tag, rx) for tag, rx in resolvers if tag != _BOOL_TAG]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_RigYamlLoader.add_implicit_resolver(
+    _BOOL_TAG, re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+
+
+def parse_yaml(text: str, source: str):
+    """Parse rig-file text.
+
+    Returns
+    -------
+    data : object or None
+        The parsed document (``None`` when it could not be parsed).
+    problems : list of Problem
+        Syntax errors (with line and column) and duplicate keys.
+    """
+    loader = _RigYamlLoader(text)
+    try:
+        data = loader.get_single_data()
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        what = "; ".join(p for p in (err.context, err.problem) if p) or "unreadable YAML"
+        if err.context_mark is not None and err.problem_mark is not None \
+                and err.context_mark.line != err.problem_mark.line:
+            what += (f"; the construct began at line {err.context_mark.line + 1}, "
+                     f"column {err.context_mark.column + 1}")
+        if mark is None:
+            return None, [Problem("(yaml)", MISSING, f"valid YAML ({what})", source)]
+        lines = text.splitlines()
+        found = lines[mark.line].strip() if 0 <= mark.line < len(lines) else MISSING
+        return None, [Problem(f"line {mark.line + 1}, column {mark.column + 1}", found,
+                              f"valid YAML ({what})", source)]
+    except yaml.YAMLError as err:
+        return None, [Problem("(yaml)", MISSING, f"valid YAML ({err})", source)]
+    finally:
+        loader.dispose()
+    problems = [Problem(f"line {line}", key, f"each key once per mapping (first given at line "
+                                            f"{first})", source)
+                for key, line, first in loader.duplicates]
+    return data, problems
+
+
+def load_rig(path: str | os.PathLike) -> Rig:
+    """Load and check a rig file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The YAML rig file (see ``rig-format.md``).
+
+    Returns
+    -------
+    Rig
+        The validated rig, in SI units.
+
+    Raises
+    ------
+    InputError
+        With one problem per thing wrong in the file, each naming the file,
+        the key path, the value found and what was expected.
+    """
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError([Problem("(file)", source, "an existing rig file", source)]) from None
+    except IsADirectoryError:
+        raise InputError([Problem("(file)", source, "a rig file, not a folder", source)]) from None
+    except UnicodeDecodeError as err:
+        raise InputError([Problem("(file)", source, f"UTF-8 text ({err.reason} at byte "
+                                                    f"{err.start})", source)]) from None
+    except OSError as err:
+        raise InputError([Problem("(file)", source, f"a readable file ({err.strerror or err})",
+                                  source)]) from None
+    data, problems = parse_yaml(text, source)
+    if data is None and problems:
+        raise InputError(problems)
+    return _build(data, source, problems)
+
+
+def rig_from_dict(data: dict, source: str = "<dict>") -> Rig:
+    """Check a rig given as a mapping (what a rig file's YAML parses to).
+
+    Parameters
+    ----------
+    data : dict
+        Top-level rig keys as in ``rig-format.md``.  Numbers may be numeric
+        strings (``"1e6"``).
+    source : str
+        Named in every problem.
+
+    Returns
+    -------
+    Rig
+
+    Raises
+    ------
+    InputError
+        With every problem found.
+    """
+    return _build(data, source, [])
+
+
+def _summary(value) -> object:
+    if isinstance(value, (list, tuple)):
+        return f"a list of {len(value)} items"
+    return value
+
+
+def _build(data, source: str, problems: list[Problem]) -> Rig:
+    ck = Checker(source)
+    ck.problems.extend(problems)
+    if not isinstance(data, dict):
+        ck.add("(top level)", MISSING if data is None else _summary(data),
+               "a mapping of rig keys (" + ", ".join(TOP_LEVEL_KEYS) + ")")
+        raise InputError(ck.problems)
+    ck.keys(data, "", TOP_LEVEL_KEYS)
+    name = ck.text(data, "name", "", what="a rig name (a non-empty string)")
+    description = data.get("description", "")
+    if description is None:
+        description = ""
+    if not isinstance(description, str):
+        ck.add("description", description, "free text (a string)")
+    beam = ck.text(data, "beam", "", default="timoshenko", choices=BEAM_THEORIES)
+
+    materials, declared = check_materials(ck, data)
+    shaft, length = check_shaft(ck, data, materials, declared)
+    disks = check_disks(ck, data, length, materials, declared)
+    bearings, housed = check_bearings(ck, data, length)
+    supports = check_supports(ck, data, length)
+    imbalance = check_imbalance(ck, data, length)
+    sensors, sensor_names = check_sensors(ck, data, length, housed)
+    actuators, actuator_names = check_actuators(ck, data, length, housed)
+    controller = check_controller(ck, data, sensor_names, actuator_names)
+    analysis = check_analysis(ck, data)
+
+    if ck.problems:
+        raise InputError(ck.problems)
+    return Rig(name=name, materials=materials, shaft=shaft, description=description,
+               beam=beam, disks=disks, bearings=bearings, supports=supports,
+               imbalance=imbalance, sensors=sensors, actuators=actuators,
+               controller=controller, analysis=analysis, source=source)

@@ -1,0 +1,238 @@
+"""Checking primitives shared by the rig validators.
+
+A :class:`Checker` walks untrusted data (what YAML gave us, or a dict from a
+Python caller) and never raises on bad input: each check records a
+:class:`~rotorsim.errors.Problem` and returns ``None``, so a single pass
+reports every problem in the file instead of stopping at the first.
+"""
+from __future__ import annotations
+
+import difflib
+import math
+import numbers
+import re
+from typing import Any, Iterable
+
+from ..errors import MISSING, Problem
+
+# YAML 1.1 loaders leave `1e6` (no dot) as a string, so numeric strings are
+# numbers here; anything looser (`1_000`, `0x10`, `nan`) is refused on purpose.
+_NUMBER_RE = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?\Z")
+
+REQUIRED = object()  # default meaning "the key must be present"
+
+
+def join(path: str, key: Any) -> str:
+    """Key path of ``key`` inside ``path`` (``bearings[1]`` + ``kxx``)."""
+    return f"{path}.{key}" if path else str(key)
+
+
+def item(path: str, index: int) -> str:
+    """Key path of list element ``index`` inside ``path``."""
+    return f"{path}[{index}]"
+
+
+def parse_number(value: Any) -> float | None:
+    """``value`` as a finite float, or ``None`` if it is not a plain number.
+
+    Booleans are refused even though Python counts them as integers: in a rig
+    file ``kxx: yes`` is a mistake, not 1.
+    """
+    if isinstance(value, bool):
+        return None
+    try:
+        if isinstance(value, numbers.Real):
+            number = float(value)
+        elif isinstance(value, str) and _NUMBER_RE.match(value.strip()):
+            number = float(value.strip())
+        else:
+            return None
+    except (OverflowError, ValueError):
+        return None
+    return number if math.isfinite(number) else None
+
+
+def describe_bounds(gt=None, ge=None, lt=None, le=None, nonzero=False) -> str:
+    parts = []
+    if gt is not None:
+        parts.append(f"> {gt:g}")
+    if ge is not None:
+        parts.append(f">= {ge:g}")
+    if lt is not None:
+        parts.append(f"< {lt:g}")
+    if le is not None:
+        parts.append(f"<= {le:g}")
+    if nonzero:
+        parts.append("not 0")
+    return (" " + " and ".join(parts)) if parts else ""
+
+
+class Checker:
+    """Collects problems for one source while the data is checked.
+
+    Parameters
+    ----------
+    source : str
+        The file (or other origin) named in every problem.
+    """
+
+    def __init__(self, source: str):
+        self.source = source
+        self.problems: list[Problem] = []
+
+    # -- recording -------------------------------------------------------
+    def add(self, key_path: str, value: Any, expected: str) -> None:
+        """Record one problem."""
+        self.problems.append(Problem(key_path, value, expected, self.source))
+
+    def merge(self, problems: Iterable[Problem]) -> None:
+        """Record problems found by someone else (a plug-in), naming our source."""
+        for p in problems:
+            self.problems.append(
+                p if p.source else Problem(p.key_path, p.value, p.expected, self.source))
+
+    # -- containers ------------------------------------------------------
+    def mapping(self, value: Any, path: str, what: str = "a mapping of keys to values"):
+        """``value`` if it is a mapping, else record a problem and return ``None``."""
+        if isinstance(value, dict):
+            return value
+        self.add(path, MISSING if value is MISSING else value, what)
+        return None
+
+    def sequence(self, data: dict, key: str, path: str, what: str, required: bool = False):
+        """The list under ``key``; ``[]`` if absent (or empty) and optional.
+
+        An optional list left empty in YAML (``disks:`` with nothing after it)
+        reads as ``None``; that is taken as "no entries", not as an error.
+        """
+        where = join(path, key)
+        value = data.get(key, MISSING)
+        if value is MISSING or value is None:
+            if required:
+                self.add(where, MISSING, what)
+                return None
+            return []
+        if not isinstance(value, list):
+            self.add(where, value, what)
+            return None
+        if required and not value:
+            self.add(where, value, what)
+            return None
+        return value
+
+    def keys(self, data: dict, path: str, allowed: Iterable[str]) -> None:
+        """Refuse keys outside ``allowed``, suggesting the closest known key."""
+        allowed = list(allowed)
+        for key in data:
+            if isinstance(key, str) and key in allowed:
+                continue
+            hint = ""
+            if isinstance(key, str):
+                close = difflib.get_close_matches(key, allowed, n=1)
+                if close:
+                    hint = f" (did you mean {close[0]!r}?)"
+            self.add(join(path, key), data[key],
+                     f"no such key{hint}; allowed keys here: {', '.join(allowed)}")
+
+    # -- scalars ---------------------------------------------------------
+    def number(self, data: dict, key: str, path: str, default: Any = REQUIRED,
+               **bounds) -> float | None:
+        """The number under ``key``, within ``bounds`` (gt, ge, lt, le, nonzero).
+
+        Returns ``default`` when the key is absent and a default is given,
+        ``None`` after recording a problem.
+        """
+        where = join(path, key)
+        if key not in data:
+            if default is REQUIRED:
+                self.add(where, MISSING, "a number" + describe_bounds(**bounds))
+                return None
+            return default
+        return self.value_number(data[key], where, **bounds)
+
+    def value_number(self, value: Any, where: str, gt=None, ge=None, lt=None, le=None,
+                     nonzero=False) -> float | None:
+        """``value`` as a number within bounds, or ``None`` after recording why not."""
+        bounds = describe_bounds(gt, ge, lt, le, nonzero)
+        number = parse_number(value)
+        if number is None:
+            if isinstance(value, bool):
+                self.add(where, value, f"a number{bounds}, not a boolean")
+            else:
+                self.add(where, value, f"a finite number{bounds}")
+            return None
+        if ((gt is not None and not number > gt) or (ge is not None and not number >= ge)
+                or (lt is not None and not number < lt) or (le is not None and not number <= le)
+                or (nonzero and number == 0.0)):
+            self.add(where, value, f"a number{bounds}")
+            return None
+        return number
+
+    def integer(self, data: dict, key: str, path: str, default: Any = REQUIRED,
+                ge: int | None = None) -> int | None:
+        """A whole number under ``key`` (``20``, ``20.0`` and ``"2e1"`` all qualify)."""
+        where = join(path, key)
+        bound = f" >= {ge}" if ge is not None else ""
+        if key not in data:
+            if default is REQUIRED:
+                self.add(where, MISSING, f"a whole number{bound}")
+                return None
+            return default
+        value = data[key]
+        number = parse_number(value)
+        if number is None or not number.is_integer() or (ge is not None and number < ge):
+            self.add(where, value, f"a whole number{bound}")
+            return None
+        return int(number)
+
+    def text(self, data: dict, key: str, path: str, default: Any = REQUIRED,
+             choices: Iterable[str] | None = None, what: str = "a non-empty string"):
+        """A non-empty string under ``key``, optionally one of ``choices``."""
+        where = join(path, key)
+        if key not in data:
+            if default is REQUIRED:
+                self.add(where, MISSING, self._text_expected(choices, what))
+                return None
+            return default
+        value = data[key]
+        if not isinstance(value, str) or not value.strip():
+            self.add(where, value, self._text_expected(choices, what))
+            return None
+        if choices is not None and value not in choices:
+            self.add(where, value, self._text_expected(choices, what))
+            return None
+        return value
+
+    @staticmethod
+    def _text_expected(choices, what):
+        if choices is None:
+            return what
+        return "one of " + ", ".join(repr(c) for c in choices)
+
+    def unique(self, name: str | None, seen: set, where: str, what: str) -> None:
+        """Refuse a second use of ``name`` within one list."""
+        if name is None:
+            return
+        if name in seen:
+            self.add(where, name, f"a {what} name not used before in this list")
+        seen.add(name)
+
+    def position(self, data: dict, key: str, path: str, length: float | None) -> float | None:
+        """An axial position in [0, shaft length].
+
+        Positions a rounding error outside the shaft (relative 1e-12, e.g. a
+        sum of section lengths) are pulled onto its end, so a bearing at the
+        right end never lands off the mesh.
+        """
+        where = join(path, key)
+        if length is None:  # the shaft is broken; its own problems say so
+            return self.number(data, key, path, ge=0.0)
+        tol = 1e-12 * length
+        if key not in data:
+            self.add(where, MISSING, f"a position in [0, {length:g}] m (the shaft length)")
+            return None
+        x = parse_number(data[key])
+        if x is None or not (-tol <= x <= length + tol):
+            self.add(where, data[key], f"a position in [0, {length:g}] m (the shaft length)")
+            return None
+        return min(max(x, 0.0), length)

@@ -1,0 +1,303 @@
+"""Validation of the mechanical part of a rig: materials, shaft, disks, bearings,
+supports and imbalance.
+
+Each ``check_*`` function takes the :class:`~rotorsim.rig.validate.Checker` and
+the raw top-level mapping, records every problem it finds and returns the
+validated objects it could build (invalid entries are left out, so later checks
+can go on without tripping over them).
+"""
+from __future__ import annotations
+
+import math
+
+from ..errors import MISSING
+from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, Imbalance,
+                    Material, Section, Support)
+from .validate import Checker, item, join
+
+MATERIAL_KEYS = ("E", "G", "nu", "rho")
+SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient")
+DISK_MASS_KEYS = ("mass", "Ip", "Id")
+DISK_GEOMETRY_KEYS = ("od", "id", "width", "material")
+DISK_KEYS = ("name", "x") + DISK_MASS_KEYS + DISK_GEOMETRY_KEYS
+BEARING_KEYS = ("name", "x") + BEARING_COEFFICIENTS + ("housing",)
+HOUSING_KEYS = ("mass",) + BEARING_COEFFICIENTS
+TABLE_KEYS = ("speed_rpm", "value")
+SUPPORT_KEYS = ("x", "fix")
+SUPPORT_DOFS = ("x", "y", "rx", "ry")
+IMBALANCE_KEYS = ("x", "amount", "phase_deg")
+
+
+def check_materials(ck: Checker, data: dict):
+    """Materials by name, and the set of names declared (valid or not).
+
+    The declared names let sections that use a broken material stay quiet:
+    the material's own problem already says what is wrong.
+    """
+    raw = data.get("materials", MISSING)
+    what = "a mapping of material name -> {E, rho, and G or nu}"
+    out: dict[str, Material] = {}
+    if raw is MISSING or raw is None:
+        ck.add("materials", MISSING, what)
+        return out, set()
+    table = ck.mapping(raw, "materials", what)
+    if table is None:
+        return out, set()
+    if not table:
+        ck.add("materials", raw, "at least one material")
+    declared = set()
+    for name, props in table.items():
+        path = join("materials", name)
+        if not isinstance(name, str) or not name.strip():
+            ck.add(path, name, "a material name (a non-empty string)")
+            continue
+        declared.add(name)
+        props = ck.mapping(props, path, "a mapping with E, rho, and G or nu")
+        if props is None:
+            continue
+        ck.keys(props, path, MATERIAL_KEYS)
+        E = ck.number(props, "E", path, gt=0.0)
+        rho = ck.number(props, "rho", path, gt=0.0)
+        G = None
+        if "G" in props and "nu" in props:
+            ck.add(path, {"G": props["G"], "nu": props["nu"]},
+                   "G (shear modulus) or nu (Poisson's ratio), not both")
+        elif "G" in props:
+            G = ck.number(props, "G", path, gt=0.0)
+        elif "nu" in props:
+            nu = ck.number(props, "nu", path, gt=-1.0, lt=0.5)
+            if nu is not None and E is not None:
+                G = E / (2.0 * (1.0 + nu))
+        else:
+            ck.add(join(path, "G"), MISSING,
+                   "G (shear modulus) > 0 or nu (Poisson's ratio), exactly one of them")
+        if E is not None and rho is not None and G is not None:
+            out[name] = Material(name=name, E=E, G=G, rho=rho)
+    return out, declared
+
+
+def _material_ref(ck: Checker, data: dict, path: str, materials, declared):
+    name = data.get("material", MISSING)
+    where = join(path, "material")
+    known = ", ".join(sorted(declared)) or "none declared"
+    if name is MISSING:
+        ck.add(where, MISSING, f"the name of a material in `materials` ({known})")
+        return None
+    if not isinstance(name, str) or name not in declared:
+        ck.add(where, name, f"the name of a material in `materials` ({known})")
+        return None
+    return materials.get(name)  # None when declared but itself invalid
+
+
+def _diameters(ck: Checker, data: dict, path: str):
+    od = ck.number(data, "od", path, gt=0.0)
+    inner = ck.number(data, "id", path, default=0.0, ge=0.0)
+    if od is not None and inner is not None and not inner < od:
+        ck.add(join(path, "id"), data.get("id"), f"an inner diameter >= 0 and < od ({od:g})")
+        inner = None
+    return od, inner
+
+
+def check_shaft(ck: Checker, data: dict, materials, declared):
+    """Sections in order, and the shaft length (``None`` if any length is bad)."""
+    sections = ck.sequence(data, "shaft", "", "a list of at least one shaft section",
+                           required=True)
+    if sections is None:
+        return (), None
+    out = []
+    length = 0.0
+    for i, raw in enumerate(sections):
+        path = item("shaft", i)
+        sec = ck.mapping(raw, path, "a shaft section {length, od, id, material, elements}")
+        if sec is None:
+            length = None
+            continue
+        ck.keys(sec, path, SECTION_KEYS)
+        ln = ck.number(sec, "length", path, gt=0.0)
+        od, inner = _diameters(ck, sec, path)
+        mat = _material_ref(ck, sec, path, materials, declared)
+        n = ck.integer(sec, "elements", path, default=1, ge=1)
+        kappa = ck.number(sec, "shear_coefficient", path, default=None, gt=0.0)
+        length = None if (ln is None or length is None) else length + ln
+        if None not in (ln, od, inner, mat, n):
+            out.append(Section(length=ln, od=od, id=inner, material=mat, elements=n,
+                               shear_coefficient=kappa))
+    return tuple(out), length
+
+
+def disk_from_geometry(material: Material, od: float, inner: float, width: float):
+    """Mass, polar and diametral inertia of a uniform annular disk.
+
+    The diametral inertia is about a diameter through the disk's centre:
+    ``Id = Ip/2 + m w^2 / 12`` (thin-ring term plus the width's contribution).
+    """
+    mass = material.rho * math.pi * width * (od ** 2 - inner ** 2) / 4.0
+    Ip = mass * (od ** 2 + inner ** 2) / 8.0
+    Id = Ip / 2.0 + mass * width ** 2 / 12.0
+    return mass, Ip, Id
+
+
+def check_disks(ck: Checker, data: dict, length, materials, declared):
+    entries = ck.sequence(data, "disks", "", "a list of disks")
+    out, seen = [], set()
+    for i, raw in enumerate(entries or ()):
+        path = item("disks", i)
+        disk = ck.mapping(raw, path, "a disk {name, x, and mass, Ip, Id or od, id, width, "
+                                     "material}")
+        if disk is None:
+            continue
+        ck.keys(disk, path, DISK_KEYS)
+        name = ck.text(disk, "name", path, default=f"d{i + 1}")
+        ck.unique(name, seen, join(path, "name"), "disk")
+        x = ck.position(disk, "x", path, length)
+        by_mass = [k for k in DISK_MASS_KEYS if k in disk]
+        by_geometry = [k for k in DISK_GEOMETRY_KEYS if k in disk]
+        props = None
+        if by_mass and by_geometry:
+            ck.add(path, {k: disk[k] for k in by_mass + by_geometry},
+                   "either mass properties (mass, Ip, Id) or geometry (od, id, width, "
+                   "material), not both")
+        elif by_geometry:
+            od, inner = _diameters(ck, disk, path)
+            width = ck.number(disk, "width", path, gt=0.0)
+            mat = _material_ref(ck, disk, path, materials, declared)
+            if None not in (od, inner, width, mat):
+                props = disk_from_geometry(mat, od, inner, width)
+        elif by_mass:
+            props = (ck.number(disk, "mass", path, gt=0.0),
+                     ck.number(disk, "Ip", path, ge=0.0),
+                     ck.number(disk, "Id", path, ge=0.0))
+            if None in props:
+                props = None
+        else:
+            ck.add(path, disk, "mass properties (mass, Ip, Id) or geometry (od, id, width, "
+                               "material)")
+        if name is not None and x is not None and props is not None:
+            out.append(Disk(name=name, x=x, mass=props[0], Ip=props[1], Id=props[2]))
+    return tuple(out)
+
+
+def check_coefficient(ck: Checker, value, path: str):
+    """A bearing or housing coefficient: a number or a speed table."""
+    if not isinstance(value, dict):
+        number = ck.value_number(value, path)
+        return None if number is None else Coefficient(number)
+    ck.keys(value, path, TABLE_KEYS)
+    lists = {}
+    for key in TABLE_KEYS:
+        where = join(path, key)
+        seq = value.get(key, MISSING)
+        if not isinstance(seq, list) or not seq:
+            ck.add(where, seq, "a list of at least one number")
+            continue
+        nums = [ck.value_number(v, item(where, j), ge=0.0 if key == "speed_rpm" else None)
+                for j, v in enumerate(seq)]
+        lists[key] = None if None in nums else nums
+    speeds, values = lists.get("speed_rpm"), lists.get("value")
+    ok = speeds is not None and values is not None
+    if "speed_rpm" in lists and "value" in lists:
+        n_s, n_v = len(value["speed_rpm"]), len(value["value"])
+        if n_s != n_v:
+            ck.add(join(path, "value"), value["value"],
+                   f"as many values as speeds ({n_s} in speed_rpm, found {n_v})")
+            ok = False
+    if speeds is not None:
+        for j in range(1, len(speeds)):
+            if not speeds[j] > speeds[j - 1]:
+                ck.add(item(join(path, "speed_rpm"), j), value["speed_rpm"][j],
+                       f"speeds strictly increasing (a number > {speeds[j - 1]:g})")
+                ok = False
+                break
+    if not ok:
+        return None
+    return Coefficient(value=tuple(values), speed_rpm=tuple(speeds))
+
+
+def _coefficients(ck: Checker, entry: dict, path: str):
+    out, ok = {}, True
+    for key in BEARING_COEFFICIENTS:
+        if key in entry:
+            coef = check_coefficient(ck, entry[key], join(path, key))
+            if coef is None:
+                ok = False
+            else:
+                out[key] = coef
+    return out, ok
+
+
+def check_bearings(ck: Checker, data: dict, length):
+    """Bearings, and the names of all bearings given (with whether each has a housing)."""
+    entries = ck.sequence(data, "bearings", "", "a list of bearings")
+    out, seen, housed = [], set(), {}
+    for i, raw in enumerate(entries or ()):
+        path = item("bearings", i)
+        entry = ck.mapping(raw, path, "a bearing {name, x, kxx, kxy, ..., cyy, housing}")
+        if entry is None:
+            continue
+        ck.keys(entry, path, BEARING_KEYS)
+        name = ck.text(entry, "name", path, default=f"b{i + 1}")
+        ck.unique(name, seen, join(path, "name"), "bearing")
+        x = ck.position(entry, "x", path, length)
+        coefs, ok = _coefficients(ck, entry, path)
+        housing = None
+        if entry.get("housing") is not None:
+            hpath = join(path, "housing")
+            hraw = ck.mapping(entry["housing"], hpath,
+                              "a housing {mass, kxx, kxy, ..., cyy}")
+            if hraw is None:
+                ok = False
+            else:
+                ck.keys(hraw, hpath, HOUSING_KEYS)
+                mass = ck.number(hraw, "mass", hpath, gt=0.0)
+                hcoefs, hok = _coefficients(ck, hraw, hpath)
+                if mass is None or not hok:
+                    ok = False
+                else:
+                    housing = Housing(mass=mass, coefficients=hcoefs)
+        elif "housing" in entry:
+            ck.add(join(path, "housing"), None, "a housing {mass, kxx, kxy, ..., cyy}")
+            ok = False
+        if name is not None:
+            housed[name] = "housing" in entry
+        if ok and name is not None and x is not None:
+            out.append(Bearing(name=name, x=x, coefficients=coefs, housing=housing))
+    return tuple(out), housed
+
+
+def check_supports(ck: Checker, data: dict, length):
+    entries = ck.sequence(data, "supports", "", "a list of supports {x, fix}")
+    out = []
+    for i, raw in enumerate(entries or ()):
+        path = item("supports", i)
+        entry = ck.mapping(raw, path, "a support {x, fix: [some of x, y, rx, ry]}")
+        if entry is None:
+            continue
+        ck.keys(entry, path, SUPPORT_KEYS)
+        x = ck.position(entry, "x", path, length)
+        fix = entry.get("fix", MISSING)
+        expected = "a non-empty list of distinct items from x, y, rx, ry"
+        good = (isinstance(fix, list) and fix
+                and all(isinstance(d, str) and d in SUPPORT_DOFS for d in fix)
+                and len(set(fix)) == len(fix))
+        if not good:
+            ck.add(join(path, "fix"), fix, expected)
+        elif x is not None:
+            out.append(Support(x=x, fix=tuple(fix)))
+    return tuple(out)
+
+
+def check_imbalance(ck: Checker, data: dict, length):
+    entries = ck.sequence(data, "imbalance", "", "a list of imbalances {x, amount, phase_deg}")
+    out = []
+    for i, raw in enumerate(entries or ()):
+        path = item("imbalance", i)
+        entry = ck.mapping(raw, path, "an imbalance {x, amount, phase_deg}")
+        if entry is None:
+            continue
+        ck.keys(entry, path, IMBALANCE_KEYS)
+        x = ck.position(entry, "x", path, length)
+        amount = ck.number(entry, "amount", path, ge=0.0)
+        phase = ck.number(entry, "phase_deg", path, default=0.0)
+        if None not in (x, amount, phase):
+            out.append(Imbalance(x=x, amount=amount, phase_deg=phase))
+    return tuple(out)
