@@ -43,6 +43,7 @@ def bode_comparison(freq_hz, measured, fitted_freq_hz, fitted, title: str = "",
     measured = np.asarray(measured, complex)
     fitted_freq_hz = np.asarray(fitted_freq_hz, float)
     fitted = np.asarray(fitted, complex)
+    unit = "" if unit == "1" else unit  # a dimensionless ratio needs no "re 1 1"
     fig = Figure(figsize=(7.0, 6.0))
     ax_m, ax_p = fig.subplots(2, 1, sharex=True)
     log_x = freq_hz[freq_hz > 0].size and freq_hz.max() / freq_hz[freq_hz > 0].min() > 20
