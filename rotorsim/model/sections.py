@@ -28,3 +28,11 @@ def cowper_shear_coefficient(od, id_, nu):
     nu = np.asarray(nu, dtype=float)
     a = (1.0 + m2) ** 2
     return 6.0 * (1.0 + nu) * a / ((7.0 + 6.0 * nu) * a + (20.0 + 12.0 * nu) * m2)
+
+
+def shear_parameter(E, G, kappa, od, id_, length, shear: bool):
+    """Timoshenko's phi = 12 E I / (kappa G A L^2); zero without shear."""
+    area, inertia = area_and_inertia(od, id_)
+    if not shear:
+        return np.zeros_like(np.asarray(length, float))
+    return 12.0 * E * inertia / (kappa * G * area * np.asarray(length) ** 2)

@@ -1,0 +1,1 @@
+"""Matplotlib figures, one module per kind of plot.  Nothing here computes physics."""

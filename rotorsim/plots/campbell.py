@@ -1,0 +1,37 @@
+"""Campbell diagram."""
+from __future__ import annotations
+
+import numpy as np
+
+from .base import new_figure
+
+_STYLE = {"forward": ("tab:red", "-"), "backward": ("tab:blue", "--"), "mixed": ("tab:gray", ":")}
+
+
+def plot_campbell(result):
+    fig, ax = new_figure(figsize=(7, 5))
+    s = result.speed_rpm
+    for m in range(result.frequency_hz.shape[1]):
+        f = result.frequency_hz[:, m]
+        labels = result.whirl[m]
+        # colour each segment by the whirl at its start
+        for k in range(len(s) - 1):
+            color, ls = _STYLE.get(labels[k], _STYLE["mixed"])
+            ax.plot(s[k:k + 2], f[k:k + 2], ls, color=color, lw=1.4)
+    for h in result.harmonics:
+        ax.plot(s, h * s / 60.0, color="k", lw=0.8)
+        ax.annotate(f"{h}X", (s[-1], h * s[-1] / 60.0), fontsize=8)
+    for c in result.critical_speeds:
+        ax.plot(c["speed_rpm"], c["harmonic"] * c["speed_rpm"] / 60.0, "ko", ms=4)
+    for name, (color, ls) in _STYLE.items():
+        ax.plot([], [], ls, color=color, label=name)
+    top = np.nanmax(result.frequency_hz) * 1.05 if result.frequency_hz.size else 1.0
+    ax.set_ylim(0, top)
+    ax.set_xlim(s[0], s[-1])
+    ax.set_xlabel("speed (rpm)")
+    ax.set_ylabel("damped natural frequency (Hz)")
+    ax.set_title(f"{result.rig_name}: Campbell diagram", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,27 @@
+"""Imbalance response: amplitude and phase over speed."""
+from __future__ import annotations
+
+import numpy as np
+
+from .base import new_figure
+
+
+def plot_sweep(result):
+    fig, (ax_a, ax_p) = new_figure(2, 1, figsize=(7, 6), sharex=True)
+    s = result.speed_rpm
+    for p, r in zip(result.probes, result.readings):
+        ax_a.semilogy(s, np.maximum(np.abs(r), 1e-30), label=p.name)
+        ax_p.plot(s, np.rad2deg(np.angle(r)), label=p.name)
+    if result.node_x.size:
+        major = np.max(result.major_semi_axis, axis=1)
+        ax_a.semilogy(s, np.maximum(major, 1e-30), "k:", label="largest orbit major semi-axis")
+    ax_a.set_ylabel("amplitude (m)")
+    ax_p.set_ylabel("phase (deg)")
+    ax_p.set_xlabel("speed (rpm)")
+    ax_p.set_ylim(-180, 180)
+    ax_a.legend(fontsize=8)
+    ax_a.grid(alpha=0.3, which="both")
+    ax_p.grid(alpha=0.3)
+    ax_a.set_title(f"{result.rig_name}: imbalance response", fontsize=10)
+    fig.tight_layout()
+    return fig
