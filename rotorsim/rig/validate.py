@@ -52,6 +52,14 @@ def parse_number(value: Any) -> float | None:
     return number if math.isfinite(number) else None
 
 
+def _brief(value: Any) -> Any:
+    """``value``, or a short description of it when its repr would flood the message."""
+    if isinstance(value, (dict, list)) and len(repr(value)) > 80:
+        kind = "mapping" if isinstance(value, dict) else "list"
+        return f"a {kind} of {len(value)} items"
+    return value
+
+
 def describe_bounds(gt=None, ge=None, lt=None, le=None, nonzero=False) -> str:
     parts = []
     if gt is not None:
@@ -131,7 +139,7 @@ class Checker:
                 close = difflib.get_close_matches(key, allowed, n=1)
                 if close:
                     hint = f" (did you mean {close[0]!r}?)"
-            self.add(join(path, key), data[key],
+            self.add(join(path, key), _brief(data[key]),
                      f"no such key{hint}; allowed keys here: {', '.join(allowed)}")
 
     # -- scalars ---------------------------------------------------------

@@ -235,7 +235,8 @@ def _loops(ck: Checker, entry: dict, sensors: set, actuators: set):
             known = ", ".join(sorted(names)) or f"no {key}s are defined"
             value = loop.get(key, MISSING)
             if not isinstance(value, str) or value not in names:
-                ck.add(join(path, key), value, f"the name of a {key} in the rig ({known})")
+                article = "an" if key[0] in "aeiou" else "a"
+                ck.add(join(path, key), value, f"the name of {article} {key} in the rig ({known})")
                 refs[key] = None
             else:
                 refs[key] = value

@@ -32,17 +32,19 @@ def check_materials(ck: Checker, data: dict):
     """Materials by name, and the set of names declared (valid or not).
 
     The declared names let sections that use a broken material stay quiet:
-    the material's own problem already says what is wrong.
+    the material's own problem already says what is wrong.  The set is
+    ``None`` when the ``materials`` block itself is missing or not a mapping,
+    so that every material reference is not reported a second time.
     """
     raw = data.get("materials", MISSING)
     what = "a mapping of material name -> {E, rho, and G or nu}"
     out: dict[str, Material] = {}
     if raw is MISSING or raw is None:
         ck.add("materials", MISSING, what)
-        return out, set()
+        return out, None
     table = ck.mapping(raw, "materials", what)
     if table is None:
-        return out, set()
+        return out, None
     if not table:
         ck.add("materials", raw, "at least one material")
     declared = set()
@@ -79,6 +81,8 @@ def check_materials(ck: Checker, data: dict):
 def _material_ref(ck: Checker, data: dict, path: str, materials, declared):
     name = data.get("material", MISSING)
     where = join(path, "material")
+    if declared is None:
+        return None
     known = ", ".join(sorted(declared)) or "none declared"
     if name is MISSING:
         ck.add(where, MISSING, f"the name of a material in `materials` ({known})")

@@ -1,0 +1,1 @@
+# Broken on purpose: nothing in the file.
