@@ -1,0 +1,101 @@
+"""The actuator interface every plug-in implements.
+
+An actuator is a linear block at one station along one line of action::
+
+    force(s) = H_command(s) * command(s) + H_motion(s) * motion(s)
+
+``command`` in V (from the controller), ``motion`` in m (the station's
+displacement along the line of action), ``force`` in N (on the station, along
+the line of action).  A positive command pushes (``H_command(0) > 0``); a passive
+actuator resists motion (``H_motion(0) < 0``).
+
+A new actuator is one short class: set ``type_name`` and ``description``,
+implement :meth:`Actuator.from_params` and :meth:`Actuator.channels`; the base
+class derives :meth:`transfer` and a minimal :meth:`state_space` from them.
+Override :meth:`state_space` when the model has a natural structure to keep.
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import ClassVar
+
+import numpy as np
+
+from rotorsim.lti import (
+    StateSpace, TransferFunction, balance, join_inputs, minreal, pole_table, realize,
+)
+
+
+class Actuator:
+    """Base class of actuator plug-ins (see the module docstring).
+
+    Examples
+    --------
+    >>> from rotorsim.lti import tf
+    >>> class Spring(Actuator):
+    ...     type_name = "spring"
+    ...     description = "a plain spring: force = -k motion"
+    ...     def __init__(self, k):
+    ...         self.k = k
+    ...     @classmethod
+    ...     def from_params(cls, params, key_path="params"):
+    ...         return cls(float(params["k"]))
+    ...     def channels(self):
+    ...         return tf([0.0], [1.0]), tf([-self.k], [1.0])
+    >>> Spring.from_params({"k": 1e5}).static_gains()
+    (0.0, -100000.0)
+    """
+
+    type_name: ClassVar[str] = ""
+    description: ClassVar[str] = ""
+    inputs: ClassVar[tuple[str, ...]] = ("command", "motion")
+    outputs: ClassVar[tuple[str, ...]] = ("force",)
+
+    @classmethod
+    def from_params(cls, params: Mapping, key_path: str = "params") -> "Actuator":
+        """Validate ``params`` and build the actuator.
+
+        Raise :class:`rotorsim.errors.InputError` with one Problem per issue,
+        key paths like ``f"{key_path}.piezo.Ke"``.
+        """
+        raise NotImplementedError
+
+    def channels(self) -> tuple[TransferFunction, TransferFunction]:
+        """``(H_command, H_motion)`` as transfer functions (N/V, N/m)."""
+        raise NotImplementedError
+
+    def transfer(self, s) -> tuple[np.ndarray, np.ndarray]:
+        """``(H_command(s), H_motion(s))`` at complex ``s`` (array), in N/V and N/m."""
+        hc, hm = self.channels()
+        s = np.asarray(s, dtype=complex)
+        return hc(s), hm(s)
+
+    def state_space(self) -> StateSpace:
+        """Minimal, well-conditioned realization; inputs [command, motion], output [force]."""
+        hc, hm = self.channels()
+        joined = join_inputs(realize(hc), realize(hm))
+        # the two channels may share poles (a common denominator): drop the duplicates
+        return balance(minreal(joined)) if joined.n_states else joined
+
+    # -- conveniences built on the interface -------------------------------
+    def frequency_response(self, f_hz) -> tuple[np.ndarray, np.ndarray]:
+        """``transfer`` at ``s = 2 pi j f``."""
+        return self.transfer(2j * np.pi * np.asarray(f_hz, dtype=float))
+
+    def static_gains(self) -> tuple[float, float]:
+        """``(H_command(0), H_motion(0))`` from the realization (real numbers)."""
+        g = self.state_space().dcgain()
+        return float(g[0, 0]), float(g[0, 1])
+
+    @property
+    def order(self) -> int:
+        return self.state_space().n_states
+
+    def poles(self) -> np.ndarray:
+        return self.state_space().poles()
+
+    def pole_table(self):
+        return pole_table(self.poles())
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} type={self.type_name!r}>"
