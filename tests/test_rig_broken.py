@@ -94,7 +94,7 @@ def test_broken_rig_is_refused(stem, key_path, fragment, count):
 def test_all_problems_of_a_file_are_reported():
     problems = refuse(BROKEN / "multiple_problems.yaml")
     assert [(p.key_path, p.value) for p in problems] == [
-        ("materials.steel.E", "-2.11e11"),
+        ("materials.steel.E", -2.11e11),
         ("shaft[0].elements", 0),
         ("disks[1].x", 2.0),
         ("bearings[0].kyy", "abc"),
@@ -115,8 +115,10 @@ def test_unreadable_files(tmp_path):
 
 
 def test_values_in_messages():
+    (p,) = refuse(BROKEN / "text_for_number.yaml")
+    assert "found '5 cm'" in p.message()
     (p,) = refuse(BROKEN / "bearing_key_typo.yaml")
-    assert "found '1.0e6'" in p.message()  # the value as written, not a re-formatted one
+    assert "found 1000000.0" in p.message()  # YAML 1.2 reading: `1.0e6` is a number
     (p,) = refuse(BROKEN / "yaml_syntax_error.yaml")
     assert "kxx: 1.0e6" in p.message()  # the offending line is quoted
 

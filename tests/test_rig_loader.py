@@ -117,7 +117,8 @@ shaft: [{length: 1, od: 5e-2, material: steel, elements: "2e1"}]
 bearings:
   - {x: 0, kxx: 1e6, kxy: -3.5E-2, kyy: "1.0e+6", cxx: .5}
 """
-    rig = load_rig(write(tmp_path, text))
+    path = write(tmp_path, text)
+    rig = load_rig(path)
     assert rig.materials["steel"].E == 2e11 and rig.materials["steel"].rho == 7800.0
     assert rig.shaft[0].od == 0.05 and rig.shaft[0].elements == 20
     (b,) = rig.bearings
@@ -126,6 +127,16 @@ bearings:
     assert b.coefficient("kyy").value == 1.0e6
     assert b.coefficient("cxx").value == 0.5
     assert isinstance(b.coefficient("kxx").value, float)
+
+
+def test_yaml_reads_exponent_numbers_as_floats():
+    # Actuator params reach the plug-in unchecked, so the YAML reader itself must
+    # give `1e6` as a number; a quoted "1e6" is the writer's explicit string.
+    from rotorsim.rig.loader import parse_yaml
+    data, problems = parse_yaml("a: [1e6, 1.0e6, -3.5E-2, 1.0e+6, '1e6', 10, on, yes]\n", "s")
+    assert problems == []
+    assert data["a"] == [1e6, 1e6, -0.035, 1e6, "1e6", 10, "on", "yes"]
+    assert [type(v) for v in data["a"][:6]] == [float] * 4 + [str, int]
 
 
 def test_G_from_nu():
@@ -155,12 +166,14 @@ def test_defaults():
 
 
 def test_position_at_end_within_rounding_is_on_the_shaft():
-    # 0.1 + 0.2 != 0.3 in floating point; a bearing at 0.3 must still be on the shaft
+    # 0.1 + 0.7 is 0.7999999999999999 in floating point; a bearing at the end, 0.8,
+    # must still be on the shaft, and exactly at its end
     data = minimal(shaft=[{"length": 0.1, "od": 0.05, "material": "steel"},
-                          {"length": 0.2, "od": 0.05, "material": "steel"}],
-                   bearings=[{"x": 0.3}, {"x": 0.30000000000000004}])
+                          {"length": 0.7, "od": 0.05, "material": "steel"}],
+                   bearings=[{"x": 0.8}, {"x": 0.0}])
     rig = rig_from_dict(data)
-    assert all(0.0 <= b.x <= rig.length for b in rig.bearings)
+    assert rig.length < 0.8
+    assert rig.bearings[0].x == rig.length and rig.bearings[1].x == 0.0
     with pytest.raises(InputError) as err:
         rig_from_dict(minimal(bearings=[{"x": 1.0 + 1e-9}]))
     assert err.value.problems[0].key_path == "bearings[0].x"

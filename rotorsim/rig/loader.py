@@ -28,11 +28,12 @@ _BOOL_TAG = "tag:yaml.org,2002:bool"
 
 
 class _RigYamlLoader(yaml.SafeLoader):
-    """Safe YAML loader with two rig-file fixes.
+    """Safe YAML loader with three rig-file fixes.
 
     * Only ``true``/``false`` are booleans.  YAML 1.1 also reads ``on``, ``off``,
       ``yes`` and ``no`` as booleans, which would turn the rig key ``on:`` into
       ``True``.
+    * Numbers with an exponent but no dot or no exponent sign (``1e6``) are floats.
     * A key given twice in one mapping is recorded (PyYAML silently keeps the
       last one, which hides a copy-paste mistake such as two ``kxx``).
     """
@@ -59,6 +60,13 @@ _RigYamlLoader.yaml_implicit_resolvers = {
 }
 _RigYamlLoader.add_implicit_resolver(
     _BOOL_TAG, re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+# YAML 1.1 wants a dot and a signed exponent in a float, so `1e6` and `1.0e6` would
+# arrive as strings; read them as numbers (as YAML 1.2 does) so actuator plug-ins,
+# which get their params unchecked, see floats too.  A quoted "1e6" stays a string.
+_RigYamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    list("-+.0123456789"))
 
 
 def parse_yaml(text: str, source: str):

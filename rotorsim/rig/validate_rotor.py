@@ -13,7 +13,7 @@ import math
 from ..errors import MISSING
 from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, Imbalance,
                     Material, Section, Support)
-from .validate import Checker, item, join
+from .validate import Checker, item, join, parse_number
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
 SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient")
@@ -184,8 +184,13 @@ def check_disks(ck: Checker, data: dict, length, materials, declared):
 def check_coefficient(ck: Checker, value, path: str):
     """A bearing or housing coefficient: a number or a speed table."""
     if not isinstance(value, dict):
-        number = ck.value_number(value, path)
-        return None if number is None else Coefficient(number)
+        number = parse_number(value)
+        if number is None:
+            ck.add(path, value, "a finite number" + (", not a boolean" if isinstance(value, bool)
+                                                    else "")
+                   + ", or a speed table {speed_rpm: [...], value: [...]}")
+            return None
+        return Coefficient(number)
     ck.keys(value, path, TABLE_KEYS)
     lists = {}
     for key in TABLE_KEYS:
