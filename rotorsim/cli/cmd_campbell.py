@@ -1,0 +1,25 @@
+"""``rotorsim campbell RIG --from-rpm A --to-rpm B --points N``."""
+from __future__ import annotations
+
+from .common import add_output_options, emit_result, positive_int
+from .speeds import add_range_options, speed_range
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("campbell", help="Campbell diagram and critical speeds")
+    p.add_argument("rig", help="rig file (YAML)")
+    add_range_options(p)
+    p.add_argument("--count", type=positive_int, default=8, help="number of modes to track (default 8)")
+    p.add_argument("--harmonics", type=positive_int, nargs="+", default=[1],
+                   help="excitation orders for critical speeds (default: 1)")
+    add_output_options(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from .. import campbell, load_rig
+
+    rig = load_rig(args.rig)
+    speeds = speed_range(args, rig, "campbell", fallback_blocks=("sweep",))
+    result = campbell(rig, speeds, count=args.count, harmonics=tuple(sorted(set(args.harmonics))))
+    return emit_result(result, args, "campbell")

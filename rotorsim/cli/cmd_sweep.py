@@ -1,0 +1,30 @@
+"""``rotorsim sweep RIG --from-rpm A --to-rpm B --points N [--at X ...]``."""
+from __future__ import annotations
+
+from ..errors import InputError, Problem
+from .common import add_output_options, emit_result, finite_float
+from .speeds import add_range_options, speed_range
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("sweep", help="steady-state imbalance response over speed")
+    p.add_argument("rig", help="rig file (YAML)")
+    add_range_options(p)
+    p.add_argument("--at", type=finite_float, action="append", default=[], metavar="X",
+                   help="also report x and y response at shaft position X (m); repeatable")
+    add_output_options(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from .. import load_rig, sweep
+
+    rig = load_rig(args.rig)
+    speeds = speed_range(args, rig, "sweep")
+    bad = [Problem(f"--at[{i}]", x, f"a position on the shaft, 0..{rig.length:g} m", "command line")
+           for i, x in enumerate(args.at) if not (0.0 <= x <= rig.length * (1 + 1e-12))]
+    if not rig.imbalance:
+        bad.append(Problem("imbalance", None, "at least one imbalance for a sweep", rig.source))
+    if bad:
+        raise InputError(bad)
+    return emit_result(sweep(rig, speeds, at=args.at), args, "sweep")
