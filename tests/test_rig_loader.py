@@ -266,7 +266,8 @@ def fake_actuators(monkeypatch):
 
     module = types.ModuleType("actuators")
     module.get_actuator_type = get_actuator_type
-    module.available_types = lambda: list(registry)
+    module.available_actuator_types = lambda: [types.SimpleNamespace(name=n, error=None)
+                                               for n in registry]
     monkeypatch.setitem(sys.modules, "actuators", module)
     return registry
 
@@ -342,3 +343,43 @@ def test_analysis_block():
     assert isinstance(a["sweep"]["points"], int)
     assert a["modes"] == {"speed_rpm": 3000.0, "count": 12}
     assert a["runup"]["duration_s"] == 10.0 and a["campbell"]["points"] == 2
+
+
+def test_real_actuator_plugin_from_the_contract(tmp_path):
+    pytest.importorskip("actuators.piezohydraulic")
+    text = """
+name: contract actuator
+materials: {steel: {E: 2e11, G: 8e10, rho: 7800}}
+shaft: [{length: 0.5, od: 0.05, material: steel}]
+bearings: [{name: b1, x: 0.1, kxx: 1e6, housing: {mass: 0.8, kxx: 5.0e6}}]
+sensors: [{name: px, x: 0.1651, direction: x, gain: 7874.0}]
+actuators:
+  - name: ax1
+    type: piezohydraulic
+    on: housing:b1
+    direction: x
+    params:
+      piezo: {Ke: 33.0e6, KH: 15.0e6, m: 0.09, me: 0.023, CH: 500.0, d33n: 9.0e-7}
+      hydraulic:
+        G21_inv: {num: [1.36e6, 8.726], den: [1.0, 1.285e-4, 1.2638e-8]}
+        G22:     {num: [-0.42, -1.189e-3], den: [1.0, 1.041e-3, 4.86e-7]}
+  - {name: ax2, type: nonesuch, x: 0.2, direction: y}
+controller: {type: pd, kp: 5.06, kd: 0.004, loops: [{sensor: px, actuator: ax1}]}
+"""
+    path = write(tmp_path, text)
+    with pytest.raises(InputError) as err:
+        load_rig(path)
+    (p,) = err.value.problems
+    assert p.key_path == "actuators[1].type" and "piezohydraulic" in p.expected
+    rig = load_rig(write(tmp_path, text.replace("type: nonesuch", "type: piezohydraulic")
+                         .replace("{name: ax2, type: piezohydraulic, x: 0.2, direction: y}",
+                                  "{name: ax2, type: pusher, x: 0.2, direction: y, "
+                                  "params: {k: 1.0e6, gain: 1.0e-6}}")))
+    assert rig.actuators[0].model is not None and rig.actuators[0].station.housing == "b1"
+    assert rig.actuators[1].model is not None
+    bad = write(tmp_path, text.replace("Ke: 33.0e6", "Ke: -33.0e6"), name="bad.yaml")
+    with pytest.raises(InputError) as err:
+        load_rig(bad)
+    paths = {p.key_path: p for p in err.value.problems}
+    assert any(k.startswith("actuators[0].params.piezo") for k in paths), paths
+    assert all(p.source == str(bad) for p in err.value.problems)

@@ -105,15 +105,13 @@ def _actuator_registry(ck: Checker):
 
 
 def _known_types() -> str:
+    """Names of the actuator types on offer, for the message about an unknown one."""
     try:
-        import actuators
-        for attr in ("available_types", "known_types", "actuator_types", "list_types"):
-            fn = getattr(actuators, attr, None)
-            if callable(fn):
-                return ", ".join(sorted(fn()))
-    except Exception:
-        pass
-    return ""
+        from actuators import available_actuator_types
+        return ", ".join(info.name for info in available_actuator_types()
+                         if getattr(info, "error", None) is None)
+    except Exception:  # the list only decorates a message; never fail over it
+        return ""
 
 
 def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
@@ -122,9 +120,14 @@ def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
     try:
         cls = get_type(kind)
     except KeyError as err:
-        known = _known_types() or (err.args[0] if err.args and err.args[0] != kind else "")
-        ck.add(join(path, "type"), kind,
-               "a registered actuator type" + (f" ({known})" if known else ""))
+        # a plug-in of that name that fails to load says why in its message
+        reason = str(err) if err.args and err.args[0] != kind else ""
+        if reason:
+            ck.add(join(path, "type"), kind, f"an actuator type that loads ({reason})")
+        else:
+            known = _known_types()
+            ck.add(join(path, "type"), kind,
+                   "a registered actuator type" + (f" ({known})" if known else ""))
         return None
     try:
         return cls.from_params(params, key_path=join(path, "params"))
