@@ -199,3 +199,28 @@ def test_bad_arrays_refused():
         fit_transfer_function(f, h2, 0, 1)
     with pytest.raises(InputError, match="weight"):
         fit_transfer_function(f, h, 0, 1, weights=-np.ones(20))
+
+
+def test_frequency_scaling_keeps_the_problem_well_conditioned():
+    # In powers of s the piezo columns span ~1e-20..1 (cond ~1e19); in x = s / w0
+    # with column equilibration the least-squares matrix is tame.
+    from rotorsim.identify.fit import _design
+    num, den = piezo_stack()
+    f = np.arange(50.0, 30000.0, 5.0)
+    h = response(num, den, f)
+    model, info = fit_transfer_function(f, h, 2, 4)
+    x = 1j * 2 * np.pi * f / info.w0
+    a, _ = _design(x, h, 2, 4, 1 / np.abs(h))
+    assert np.linalg.cond(a / np.linalg.norm(a, axis=0)) < 1e4
+    raw, _ = _design(1j * 2 * np.pi * f, h, 2, 4, 1 / np.abs(h))
+    assert np.linalg.cond(raw) > 1e15
+    span = lambda c: np.abs(c).max() / np.abs(c).min()
+    assert span(model.den) > 1e18 and span(model.den_x) < 1e5
+
+
+def test_too_high_order_is_flagged():
+    from rotorsim.identify import Measurement, identify
+    f = np.geomspace(1.0, 3000.0, 300)
+    h = noisy(response(*G22, f), 0)
+    assert identify(Measurement(f, h), 1, 2).warnings() == []
+    assert identify(Measurement(f, h), 3, 4).warnings() != []

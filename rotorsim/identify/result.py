@@ -76,6 +76,30 @@ class IdentifyResult:
     def stable(self) -> bool:
         return bool(np.all(self.model.poles().real < 0))
 
+    def warnings(self) -> list[str]:
+        """Things a user should look at before pasting the block into a rig."""
+        out = []
+        if not self.info.converged:
+            out.append(f"the Sanathanan-Koerner iterations did not settle in {self.info.iterations}"
+                       " steps; the best iterate is kept (is the order higher than the data "
+                       "supports?)")
+        if self.info.reflected:
+            out.append(f"{self.info.reflected} right-half-plane pole(s) of the fit were mirrored "
+                       "into the left half-plane")
+        if not self.stable:
+            out.append("the block has right-half-plane poles (fitted with stable=False); a rig "
+                       "must say explicitly that this is intended")
+        if self.num_order > self.den_order:
+            out.append("numerator order above denominator order: the block is improper and "
+                       "its gain grows without bound at high frequency")
+        zeros = self.model.zeros()
+        for p in mode_table(self.model.poles()):
+            pole = complex(p["real"], p["imag"])
+            if zeros.size and np.min(np.abs(zeros - pole)) < 5e-3 * abs(pole):
+                out.append(f"the pole at {p['freq_hz']:.4g} Hz is nearly cancelled by a zero "
+                           "(within 0.5 %): the order may be higher than needed")
+        return out
+
     def snippet(self) -> str:
         """The rig-file YAML snippet (ascending coefficients) with explanatory comments."""
         e = self.errors
@@ -90,9 +114,7 @@ class IdentifyResult:
             f"scale factor {self.scaling.factor:.6g} ({self.scaling.origin})"
             + (f", unit {self.scaling.unit}" if self.scaling.unit else ""),
         ]
-        if not self.stable:
-            comments.append("WARNING: this block has right-half-plane poles (fitted with "
-                            "--allow-unstable); a rig must say explicitly that this is intended")
+        comments += [f"WARNING: {w}" for w in self.warnings()]
         comments.append("paste under `hydraulic:` (as G21_inv or G22) or as `command:`/`motion:` "
                         "of a transfer_function actuator")
         return rig_snippet(self.name, self.num, self.den, comments)
@@ -117,6 +139,7 @@ class IdentifyResult:
             "poles": self.poles(),
             "zeros": self.zeros(),
             "error": dict(self.errors),
+            "warnings": self.warnings(),
             "fit": self.info.to_dict(),
             "snippet": self.snippet(),
         }
@@ -139,6 +162,7 @@ class IdentifyResult:
         for p in self.poles():
             lines.append(f"  pole {p['freq_hz']:.6g} Hz, damping ratio {p['damping_ratio']:.4g}"
                          f" ({p['kind']}{'' if p['stable'] else ', UNSTABLE'})")
+        lines += [f"  warning: {w}" for w in self.warnings()]
         lines.append(self.snippet().rstrip())
         return "\n".join(lines)
 
