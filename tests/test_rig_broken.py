@@ -58,7 +58,7 @@ TABLE = [
     ("analysis_too_few_points", "analysis.campbell.points", ">= 2", 1),
     ("yaml_syntax_error", "line 13, column 5", "valid YAML", 1),
     ("yaml_bad_indent", "line 7, column 5", "valid YAML", 1),
-    ("duplicate_key", "line 15", "each key once", 1),
+    ("duplicate_key", "bearings[0].kxx", "given at line 14 and again at line 15", 1),
     ("top_level_list", "(top level)", "mapping of rig keys", 1),
     ("empty_file", "(top level)", "mapping of rig keys", 1),
 ]

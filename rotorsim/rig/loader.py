@@ -16,7 +16,7 @@ import yaml
 
 from ..errors import MISSING, InputError, Problem
 from .types import BEAM_THEORIES, Rig
-from .validate import Checker
+from .validate import Checker, item, join
 from .validate_control import check_actuators, check_analysis, check_controller, check_sensors
 from .validate_rotor import (check_bearings, check_disks, check_imbalance, check_materials,
                              check_shaft, check_supports)
@@ -28,30 +28,16 @@ _BOOL_TAG = "tag:yaml.org,2002:bool"
 
 
 class _RigYamlLoader(yaml.SafeLoader):
-    """Safe YAML loader with three rig-file fixes.
+    """Safe YAML loader with two rig-file fixes.
 
     * Only ``true``/``false`` are booleans.  YAML 1.1 also reads ``on``, ``off``,
       ``yes`` and ``no`` as booleans, which would turn the rig key ``on:`` into
       ``True``.
     * Numbers with an exponent but no dot or no exponent sign (``1e6``) are floats.
-    * A key given twice in one mapping is recorded (PyYAML silently keeps the
-      last one, which hides a copy-paste mistake such as two ``kxx``).
+
+    Keys given twice in one mapping are found by :func:`_duplicate_keys` on the
+    node tree, before construction (which silently keeps the last one).
     """
-
-    def __init__(self, stream):
-        super().__init__(stream)
-        self.duplicates: list[tuple[str, int, int]] = []
-
-    def construct_mapping(self, node, deep=False):
-        first_line: dict = {}
-        for key_node, _ in node.value:
-            if isinstance(key_node, yaml.ScalarNode) and key_node.value != "<<":
-                line = key_node.start_mark.line + 1
-                if key_node.value in first_line:
-                    self.duplicates.append((key_node.value, line, first_line[key_node.value]))
-                else:
-                    first_line[key_node.value] = line
-        return super().construct_mapping(node, deep=deep)
 
 
 _RigYamlLoader.yaml_implicit_resolvers = {
@@ -81,7 +67,9 @@ def parse_yaml(text: str, source: str):
     """
     loader = _RigYamlLoader(text)
     try:
-        data = loader.get_single_data()
+        node = loader.get_single_node()
+        problems = [] if node is None else _duplicate_keys(node, "", source, set())
+        data = None if node is None else loader.construct_document(node)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         what = "; ".join(p for p in (err.context, err.problem) if p) or "unreadable YAML"
@@ -99,10 +87,39 @@ def parse_yaml(text: str, source: str):
         return None, [Problem("(yaml)", MISSING, f"valid YAML ({err})", source)]
     finally:
         loader.dispose()
-    problems = [Problem(f"line {line}", key, f"each key once per mapping (first given at line "
-                                            f"{first})", source)
-                for key, line, first in loader.duplicates]
     return data, problems
+
+
+def _duplicate_keys(node, path: str, source: str, visited: set) -> list[Problem]:
+    """A problem for every key given twice in one mapping, at its key path.
+
+    A copy-paste slip such as two ``kxx`` in one bearing would otherwise pass
+    unnoticed: YAML keeps the last value.
+    """
+    if id(node) in visited:  # an alias of a node already walked
+        return []
+    visited.add(id(node))
+    out = []
+    if isinstance(node, yaml.MappingNode):
+        first_line: dict = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode) or key_node.value == "<<":
+                continue
+            key, line = key_node.value, key_node.start_mark.line + 1
+            where = join(path, key)
+            if key in first_line:
+                found = (value_node.value if isinstance(value_node, yaml.ScalarNode)
+                         else f"a second {key!r} at line {line}")
+                out.append(Problem(where, found, f"{key!r} given once in this mapping (it is "
+                                                 f"given at line {first_line[key]} and again "
+                                                 f"at line {line})", source))
+            else:
+                first_line[key] = line
+            out.extend(_duplicate_keys(value_node, where, source, visited))
+    elif isinstance(node, yaml.SequenceNode):
+        for i, child in enumerate(node.value):
+            out.extend(_duplicate_keys(child, item(path, i), source, visited))
+    return out
 
 
 def load_rig(path: str | os.PathLike) -> Rig:
