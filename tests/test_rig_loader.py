@@ -383,3 +383,16 @@ controller: {type: pd, kp: 5.06, kd: 0.004, loops: [{sensor: px, actuator: ax1}]
     paths = {p.key_path: p for p in err.value.problems}
     assert any(k.startswith("actuators[0].params.piezo") for k in paths), paths
     assert all(p.source == str(bad) for p in err.value.problems)
+
+
+def test_python_callers_may_use_tuples_and_arrays():
+    data = minimal(bearings=[{"x": 0.0, "kxx": {"speed_rpm": np.array([0.0, 100.0]),
+                                                 "value": (1.0, 2.0)}}],
+                   supports=[{"x": 1.0, "fix": ("x", "y")}])
+    data["shaft"] = tuple(data["shaft"])
+    rig = rig_from_dict(data)
+    assert rig.bearings[0].coefficient("kxx").at(50.0) == pytest.approx(1.5)
+    assert rig.supports[0].fix == ("x", "y")
+    with pytest.raises(InputError) as err:  # a string is not a list of entries
+        rig_from_dict(minimal(bearings="b1"))
+    assert err.value.problems[0].key_path == "bearings"

@@ -52,6 +52,21 @@ def parse_number(value: Any) -> float | None:
     return number if math.isfinite(number) else None
 
 
+def as_list(value: Any) -> list | None:
+    """``value`` as a list if it is a sequence of entries, else ``None``.
+
+    YAML gives lists; a Python caller of ``rig_from_dict`` may pass tuples or
+    1-D numpy arrays, which mean the same.  Strings are not sequences here.
+    """
+    if isinstance(value, list):
+        return value
+    if isinstance(value, tuple):
+        return list(value)
+    if type(value).__module__ == "numpy" and getattr(value, "ndim", None) == 1:
+        return value.tolist()
+    return None
+
+
 def _brief(value: Any) -> Any:
     """``value``, or a short description of it when its repr would flood the message."""
     if isinstance(value, (dict, list)) and len(repr(value)) > 80:
@@ -120,9 +135,10 @@ class Checker:
                 self.add(where, MISSING, what)
                 return None
             return []
-        if not isinstance(value, list):
+        if as_list(value) is None:
             self.add(where, value, what)
             return None
+        value = as_list(value)
         if required and not value:
             self.add(where, value, what)
             return None

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from ..errors import MISSING, InputError
 from .types import DIRECTIONS, ActuatorSpec, ControllerSpec, Loop, Sensor, Station
-from .validate import Checker, item, join
+from .validate import Checker, as_list, item, join
 
 SENSOR_KEYS = ("name", "x", "on", "direction", "gain", "bandwidth_hz")
 ACTUATOR_KEYS = ("name", "type", "x", "on", "direction", "params")
@@ -170,8 +170,9 @@ def _polynomial(ck: Checker, entry: dict, key: str, path: str):
     where = join(path, key)
     seq = entry.get(key, MISSING)
     expected = "a list of numbers, ascending powers of s (b0, b1, b2, ...)"
-    if not isinstance(seq, list) or not seq:
-        ck.add(where, seq, expected)
+    seq = as_list(seq)
+    if not seq:
+        ck.add(where, entry.get(key, MISSING), expected)
         return None
     nums = [ck.value_number(v, item(where, j)) for j, v in enumerate(seq)]
     return None if None in nums else tuple(nums)

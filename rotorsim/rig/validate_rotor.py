@@ -13,7 +13,7 @@ import math
 from ..errors import MISSING
 from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, Imbalance,
                     Material, Section, Support)
-from .validate import Checker, item, join, parse_number
+from .validate import Checker, as_list, item, join, parse_number
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
 SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient")
@@ -192,28 +192,28 @@ def check_coefficient(ck: Checker, value, path: str):
             return None
         return Coefficient(number)
     ck.keys(value, path, TABLE_KEYS)
-    lists = {}
+    raw, nums = {}, {}
     for key in TABLE_KEYS:
         where = join(path, key)
-        seq = value.get(key, MISSING)
-        if not isinstance(seq, list) or not seq:
-            ck.add(where, seq, "a list of at least one number")
+        seq = as_list(value.get(key, MISSING))
+        if not seq:
+            ck.add(where, value.get(key, MISSING), "a list of at least one number")
             continue
-        nums = [ck.value_number(v, item(where, j), ge=0.0 if key == "speed_rpm" else None)
-                for j, v in enumerate(seq)]
-        lists[key] = None if None in nums else nums
-    speeds, values = lists.get("speed_rpm"), lists.get("value")
+        raw[key] = seq
+        parsed = [ck.value_number(v, item(where, j), ge=0.0 if key == "speed_rpm" else None)
+                  for j, v in enumerate(seq)]
+        nums[key] = None if None in parsed else parsed
+    speeds, values = nums.get("speed_rpm"), nums.get("value")
     ok = speeds is not None and values is not None
-    if "speed_rpm" in lists and "value" in lists:
-        n_s, n_v = len(value["speed_rpm"]), len(value["value"])
-        if n_s != n_v:
-            ck.add(join(path, "value"), value["value"],
-                   f"as many values as speeds ({n_s} in speed_rpm, found {n_v})")
-            ok = False
+    if len(raw) == 2 and len(raw["speed_rpm"]) != len(raw["value"]):
+        ck.add(join(path, "value"), raw["value"],
+               f"as many values as speeds ({len(raw['speed_rpm'])} in speed_rpm, found "
+               f"{len(raw['value'])})")
+        ok = False
     if speeds is not None:
         for j in range(1, len(speeds)):
             if not speeds[j] > speeds[j - 1]:
-                ck.add(item(join(path, "speed_rpm"), j), value["speed_rpm"][j],
+                ck.add(item(join(path, "speed_rpm"), j), raw["speed_rpm"][j],
                        f"speeds strictly increasing (a number > {speeds[j - 1]:g})")
                 ok = False
                 break
@@ -284,8 +284,9 @@ def check_supports(ck: Checker, data: dict, length):
         ck.keys(entry, path, SUPPORT_KEYS)
         x = ck.position(entry, "x", path, length)
         fix = entry.get("fix", MISSING)
+        fix = as_list(fix) if as_list(fix) is not None else fix
         expected = "a non-empty list of distinct items from x, y, rx, ry"
-        good = (isinstance(fix, list) and fix
+        good = (isinstance(fix, list) and len(fix) > 0
                 and all(isinstance(d, str) and d in SUPPORT_DOFS for d in fix)
                 and len(set(fix)) == len(fix))
         if not good:
