@@ -153,8 +153,10 @@ def mode_table(roots: np.ndarray) -> list[dict]:
         out.append({
             "real": float(r.real), "imag": float(abs(r.imag)) if r.imag else 0.0,
             "freq_hz": float(wn / (2 * np.pi)),
-            "damping_ratio": float(-r.real / wn) if wn > 0 else float("nan"),
+            # a root at the origin has no damping ratio; None keeps the JSON valid
+            "damping_ratio": float(-r.real / wn) if wn > 0 else None,
             "kind": "pair" if r.imag > 1e-9 * max(wn, 1.0) else "real",
             "stable": bool(r.real < 0),
+            "on_axis": bool(r.real == 0),
         })
     return out

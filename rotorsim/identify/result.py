@@ -74,6 +74,7 @@ class IdentifyResult:
 
     @property
     def stable(self) -> bool:
+        """True when every pole is strictly in the left half-plane."""
         return bool(np.all(self.model.poles().real < 0))
 
     def warnings(self) -> list[str]:
@@ -120,6 +121,7 @@ class IdentifyResult:
         return rig_snippet(self.name, self.num, self.den, comments)
 
     def to_dict(self) -> dict:
+        """Everything in the report as plain JSON-ready values."""
         m = self.measurement
         return {
             "name": self.name,
@@ -154,13 +156,15 @@ class IdentifyResult:
                 [[float(v) for v in r] for r in rows])
 
     def summary(self) -> str:
+        """The text report printed by the command line."""
         e = self.errors
         lines = [f"{self.name}: num order {self.num_order}, den order {self.den_order}, "
                  f"scale {self.scaling.factor:.6g} ({self.scaling.origin})",
                  f"  fit error: max {e['max_db']:.3g} dB, {e['max_deg']:.3g} deg; "
                  f"rms {e['rms_db']:.3g} dB, {e['rms_deg']:.3g} deg over {e['points']} points"]
         for p in self.poles():
-            lines.append(f"  pole {p['freq_hz']:.6g} Hz, damping ratio {p['damping_ratio']:.4g}"
+            zeta = "-" if p["damping_ratio"] is None else f"{p['damping_ratio']:.4g}"
+            lines.append(f"  pole {p['freq_hz']:.6g} Hz, damping ratio {zeta}"
                          f" ({p['kind']}{'' if p['stable'] else ', UNSTABLE'})")
         lines += [f"  warning: {w}" for w in self.warnings()]
         lines.append(self.snippet().rstrip())

@@ -135,10 +135,12 @@ class Scaling:
     def from_sensitivities(cls, response: float, reference: float, response_unit: str = "",
                            reference_unit: str = "", origin: str = "command line",
                            name: str = "") -> "Scaling":
+        """The factor ``reference / response``, with the block unit when both units are V/..."""
         return cls(ratio_scale(response, reference), origin, float(response), float(reference),
                    _block_unit(response_unit, reference_unit), name)
 
     def to_dict(self) -> dict:
+        """Plain values for the JSON report."""
         return {"factor": self.factor, "origin": self.origin,
                 "response_sensitivity": self.response_sensitivity,
                 "reference_sensitivity": self.reference_sensitivity,
