@@ -87,6 +87,30 @@ class Actuator:
         g = self.state_space().dcgain()
         return float(g[0, 0]), float(g[0, 1])
 
+    def active_bands(self, f_hz) -> list[tuple[float, float]]:
+        """Frequency bands (Hz) where, with zero command, the actuator feeds power
+        into the station it is attached to.
+
+        Over one cycle of motion ``x``, the actuator does work ``pi |x|^2
+        Im H_motion(j w)`` on the station; a passive device has
+        ``Im H_motion <= 0`` everywhere.  Curve-fitted models often do not.
+        """
+        f = np.asarray(f_hz, dtype=float)
+        _, hm = self.frequency_response(f)
+        scale = np.max(np.abs(hm)) if hm.size else 0.0
+        active = hm.imag > 1e-12 * scale
+        bands, start = [], None
+        for fk, a in zip(f, active):
+            if a and start is None:
+                start = fk
+            if not a and start is not None:
+                bands.append((float(start), float(prev)))
+                start = None
+            prev = fk
+        if start is not None:
+            bands.append((float(start), float(f[-1])))
+        return bands
+
     @property
     def order(self) -> int:
         return self.state_space().n_states
