@@ -396,3 +396,16 @@ def test_python_callers_may_use_tuples_and_arrays():
     with pytest.raises(InputError) as err:  # a string is not a list of entries
         rig_from_dict(minimal(bearings="b1"))
     assert err.value.problems[0].key_path == "bearings"
+
+
+def test_default_names_never_clash_with_given_ones():
+    rig = rig_from_dict(minimal(bearings=[{"name": "b2", "x": 0.0}, {"x": 1.0}],
+                                disks=[{"x": 0.5, "mass": 1.0, "Ip": 0.0, "Id": 0.0},
+                                       {"name": "d1", "x": 0.6, "mass": 1.0, "Ip": 0.0,
+                                        "Id": 0.0}]))
+    names = [b.name for b in rig.bearings]
+    assert names[0] == "b2" and names[1] != "b2" and names[1].startswith("b")
+    assert rig.disks[1].name == "d1" and rig.disks[0].name not in ("d1", "")
+    with pytest.raises(InputError) as err:  # the user's own clash is still refused
+        rig_from_dict(minimal(bearings=[{"name": "b1", "x": 0.0}, {"name": "b1", "x": 1.0}]))
+    assert err.value.problems[0].key_path == "bearings[1].name"

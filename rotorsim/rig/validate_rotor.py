@@ -141,9 +141,27 @@ def disk_from_geometry(material: Material, od: float, inner: float, width: float
     return mass, Ip, Id
 
 
+def default_names(entries, prefix: str) -> list[str]:
+    """A name for each entry: ``d1``, ``d2``, ... by position, skipping names given.
+
+    An unnamed entry never clashes with a name the user wrote elsewhere in the
+    list, so the only duplicate-name problems are the user's own.
+    """
+    given = {e.get("name") for e in entries if isinstance(e, dict)}
+    out, k = [], 0
+    for i, _ in enumerate(entries):
+        k = max(k, i + 1)
+        while f"{prefix}{k}" in given:
+            k += 1
+        out.append(f"{prefix}{k}")
+        k += 1
+    return out
+
+
 def check_disks(ck: Checker, data: dict, length, materials, declared):
     entries = ck.sequence(data, "disks", "", "a list of disks")
     out, seen = [], set()
+    defaults = default_names(entries or [], "d")
     for i, raw in enumerate(entries or ()):
         path = item("disks", i)
         disk = ck.mapping(raw, path, "a disk {name, x, and mass, Ip, Id or od, id, width, "
@@ -151,7 +169,7 @@ def check_disks(ck: Checker, data: dict, length, materials, declared):
         if disk is None:
             continue
         ck.keys(disk, path, DISK_KEYS)
-        name = ck.text(disk, "name", path, default=f"d{i + 1}")
+        name = ck.text(disk, "name", path, default=defaults[i])
         ck.unique(name, seen, join(path, "name"), "disk")
         x = ck.position(disk, "x", path, length)
         by_mass = [k for k in DISK_MASS_KEYS if k in disk]
@@ -238,13 +256,14 @@ def check_bearings(ck: Checker, data: dict, length):
     """Bearings, and the names of all bearings given (with whether each has a housing)."""
     entries = ck.sequence(data, "bearings", "", "a list of bearings")
     out, seen, housed = [], set(), {}
+    defaults = default_names(entries or [], "b")
     for i, raw in enumerate(entries or ()):
         path = item("bearings", i)
         entry = ck.mapping(raw, path, "a bearing {name, x, kxx, kxy, ..., cyy, housing}")
         if entry is None:
             continue
         ck.keys(entry, path, BEARING_KEYS)
-        name = ck.text(entry, "name", path, default=f"b{i + 1}")
+        name = ck.text(entry, "name", path, default=defaults[i])
         ck.unique(name, seen, join(path, "name"), "bearing")
         x = ck.position(entry, "x", path, length)
         coefs, ok = _coefficients(ck, entry, path)
