@@ -80,7 +80,7 @@ def parse_yaml(text: str, source: str):
         if mark is None:
             return None, [Problem("(yaml)", MISSING, f"valid YAML ({what})", source)]
         lines = text.splitlines()
-        found = lines[mark.line].strip() if 0 <= mark.line < len(lines) else MISSING
+        found = lines[mark.line].strip() if 0 <= mark.line < len(lines) else "(end of file)"
         return None, [Problem(f"line {mark.line + 1}, column {mark.column + 1}", found,
                               f"valid YAML ({what})", source)]
     except yaml.YAMLError as err:
