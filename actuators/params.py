@@ -29,8 +29,8 @@ class ParamChecker:
         self.key_path = key_path
         self.problems: list[Problem] = []
         if not isinstance(params, Mapping):
-            self.add("", params, "a mapping of actuator parameters")
-            params = {}
+            # nothing else can be checked in a value that is not a mapping
+            raise InputError([Problem(key_path, params, "a mapping of actuator parameters")])
         self.params = params
 
     def path(self, *keys: str) -> str:
@@ -123,8 +123,8 @@ class ParamChecker:
                      f" the denominator's {h.order} (the force would grow without bound with"
                      " frequency)")
             return None
-        if not allow_unstable:
-            self.stable(h, full)
+        if not allow_unstable and not self.stable(h, full):
+            return None
         return h
 
     def stable(self, h: TransferFunction, full: str) -> bool:

@@ -96,16 +96,16 @@ def _assign(zf: list[np.ndarray], pf: list[np.ndarray]) -> list[list[np.ndarray]
     return carried
 
 
-def _cancel(zf: list[np.ndarray], pf: list[np.ndarray], rtol: float = 1e-9):
-    """Drop factors common to numerator and denominator (non-minimal input)."""
-    zf, pf = list(zf), list(pf)
-    for z in list(zf):
-        for i, p in enumerate(pf):
-            if len(p) == len(z) and np.allclose(z, p, rtol=rtol, atol=0.0):
-                zf.remove(z)
-                pf.pop(i)
+def _cancel(zeros: np.ndarray, poles: np.ndarray, rtol: float = 1e-9):
+    """Drop roots common to numerator and denominator (a non-minimal input)."""
+    zeros, poles = list(zeros), list(poles)
+    for z in list(zeros):
+        for i, p in enumerate(poles):
+            if abs(z - p) <= rtol * max(abs(p), 1e-300):
+                zeros.remove(z)
+                poles.pop(i)
                 break
-    return zf, pf
+    return np.array(zeros, dtype=complex), np.array(poles, dtype=complex)
 
 
 def realize(h: TransferFunction) -> StateSpace:
@@ -128,7 +128,8 @@ def realize(h: TransferFunction) -> StateSpace:
     if h.order == 0:
         return gain([[h.num[0] / h.den[0]]])
     w_ref = h.natural_scale()
-    zf, pf = _cancel(_factors(h.zeros()), _factors(h.poles()))
+    zeros, poles = _cancel(h.zeros(), h.poles())
+    zf, pf = _factors(zeros), _factors(poles)
     k = h.gain()
     scaled_z, scaled_p = [], []
     for f in zf:
