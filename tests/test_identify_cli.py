@@ -48,8 +48,7 @@ def test_paper_example_end_to_end(tmp_path):
     assert report["scaling"]["factor"] == pytest.approx(7559 / 7.225e-3)
     assert report["unit"] == "N/m"
     assert report["poles"][0]["freq_hz"] == pytest.approx(1416, rel=0.02)
-    np.testing.assert_allclose(report["num"], num, rtol=1e-11)   # snippet: 12 digits
-    np.testing.assert_allclose(report["den"], den, rtol=1e-11)
+    assert report["num"] == num and report["den"] == den     # the snippet's digits are exact
     assert (out / "G21_inv.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -60,8 +59,7 @@ def test_snippet_round_trips_to_the_fit(tmp_path):
     num, den = loaded["G22"]["num"], loaded["G22"]["den"]
     f = np.geomspace(1.0, 1e4, 300)
     np.testing.assert_allclose(tf(num, den, f), result.response(f), rtol=1e-9)
-    np.testing.assert_allclose(num, result.num, rtol=1e-11)
-    np.testing.assert_allclose(den, result.den, rtol=1e-11)
+    assert num == result.num.tolist() and den == result.den.tolist()
     # and the snippet pastes into a rig's hydraulic block as is
     rig = yaml.safe_load("hydraulic:\n  " + result.snippet().replace("\n", "\n  "))
     assert rig["hydraulic"]["G22"]["den"] == den

@@ -14,23 +14,26 @@ import re
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
-def yaml_float(x: float, digits: int = 12) -> str:
-    """Format a float so that ``yaml.safe_load`` reads it back as a float.
+def yaml_float(x: float) -> str:
+    """Format a float so that ``yaml.safe_load`` reads back exactly the same float.
 
     PyYAML follows YAML 1.1, where ``1e-20`` and ``1.36e6`` are strings: a
-    float needs a dot in the mantissa and a sign in the exponent. Twelve
-    significant digits keep the fit's response to about 1e-11 relative.
+    float needs a dot in the mantissa and a sign in the exponent. The digits
+    are Python's shortest round-trip representation: fewer digits would move a
+    lightly damped zero or pole enough to change the response by 1e-7 near an
+    antiresonance.
 
     Examples
     --------
     >>> yaml_float(1e-20), yaml_float(1360000.0), yaml_float(-0.42), yaml_float(3.0)
     ('1.0e-20', '1360000.0', '-0.42', '3.0')
+    >>> yaml_float(1.2638e-08), yaml_float(2.5e16)
+    ('1.2638e-8', '2.5e+16')
     """
     x = float(x)
     if not math.isfinite(x):
         raise ValueError(f"cannot write {x!r} as a rig coefficient")
-    text = f"{x:.{digits}g}"
-    mant, _, exp = text.partition("e")
+    mant, _, exp = repr(x).partition("e")
     if "." not in mant:
         mant += ".0"
     if exp:
