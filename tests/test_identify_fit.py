@@ -96,30 +96,7 @@ def test_piezo_stack_fitted_back(seed):
     check_fit(num, den, f, 2, 4, seed)
 
 
-def test_piezo_stack_matches_actuators_package_if_present():
-    mod = pytest.importorskip("actuators.piezo_stack")
-    num, den = piezo_stack()
-    f = np.geomspace(10.0, 3e4, 200)
-    ours = response(num, den, f)
-    theirs = _actuator_response(mod, f)
-    if theirs is None:
-        pytest.skip("actuators.piezo_stack has no API this test knows how to call")
-    assert np.abs(theirs / ours - 1).max() < 1e-6
-
-
-def _actuator_response(mod, f):
-    """Frequency response from actuators.piezo_stack, whatever its final API."""
-    params = dict(Ke=33e6, KH=15e6, m=0.09, me=0.023, CH=500.0, d33n=9e-7)
-    for name in ("transfer_function", "tip_transfer_function", "piezo_transfer_function"):
-        fn = getattr(mod, name, None)
-        if callable(fn):
-            try:
-                out = fn(**params)
-            except TypeError:
-                continue
-            num, den = (out.num, out.den) if hasattr(out, "num") else out[:2]
-            return response(np.asarray(num, float), np.asarray(den, float), f)
-    return None
+# The comparison with actuators.piezo_stack is in test_identify_rig.py.
 
 
 def test_literal_eq66_pole_is_reflected_unless_asked():
