@@ -1,0 +1,96 @@
+"""``rotorsim actuator RIG NAME``: order, poles, static gains and frequency response."""
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from ..errors import InputError, Problem
+from .common import add_output_options, emit_result, finite_float
+
+DEFAULT_F = np.logspace(0.0, np.log10(5.0e4), 301)  # 1 Hz .. 50 kHz
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("actuator", help="one actuator of a rig: poles, static gains, Bode plot")
+    p.add_argument("rig", help="rig file (YAML)")
+    p.add_argument("name", help="actuator name in the rig")
+    p.add_argument("--freq-hz", type=finite_float, nargs="+", default=None, metavar="F",
+                   help="frequencies in Hz (default 301 points from 1 Hz to 50 kHz)")
+    add_output_options(p)
+    p.set_defaults(func=run)
+
+
+class ActuatorReport:
+    """What ``rotorsim actuator`` shows about one actuator."""
+
+    def __init__(self, name: str, type_name: str, model, f_hz: np.ndarray):
+        self.name, self.type_name, self.model = name, type_name, model
+        self.f_hz = np.asarray(f_hz, dtype=float)
+        sys = model.state_space()
+        self.order = sys.n_states
+        from rotorsim.lti import pole_table
+        self.poles = pole_table(sys.poles())
+        g = sys.dcgain() if sys.n_states == 0 or np.all(sys.poles() != 0) else None
+        self.static = (float(g[0, 0]), float(g[0, 1])) if g is not None else (None, None)
+        self.hc, self.hm = model.frequency_response(self.f_hz)
+        grid = np.logspace(-1.0, 5.0, 3000)
+        self.active = model.active_bands(grid) if hasattr(model, "active_bands") else []
+
+    def to_dict(self) -> dict:
+        from rotorsim.lti import bode
+        channels = []
+        for label, h in (("command", self.hc), ("motion", self.hm)):
+            mag, ph = bode(h)
+            channels.append({"input": label, "output": "force", "magnitude": mag.tolist(),
+                             "phase_deg": ph.tolist()})
+        return {"name": self.name, "type": self.type_name, "order": self.order,
+                "poles": [{"frequency_hz": p.frequency_hz, "damping_ratio": p.damping_ratio}
+                          for p in self.poles],
+                "frequency_hz": self.f_hz.tolist(), "channels": channels}
+
+    def csv_table(self):
+        from rotorsim.lti import bode
+        mc, pc = bode(self.hc)
+        mm, pm = bode(self.hm)
+        header = ["frequency_hz", "command_magnitude_N_per_V", "command_phase_deg",
+                  "motion_magnitude_N_per_m", "motion_phase_deg"]
+        return header, [[float(v) for v in row] for row in zip(self.f_hz, mc, pc, mm, pm)]
+
+    def summary(self) -> str:
+        lines = [f"actuator {self.name} (type {self.type_name}), order {self.order}"]
+        hc0, hm0 = self.static
+        if hc0 is not None:
+            lines.append(f"static gains: force/command {hc0:.6g} N/V, force/motion {hm0:.6g} N/m")
+        lines.append("poles:" if self.poles else "poles: none (static device)")
+        for p in self.poles:
+            lines.append(f"  {p.frequency_hz:12.6g} Hz   damping ratio {p.damping_ratio:.5g}")
+        for lo, hi in self.active:
+            lines.append(f"note: with zero command it feeds power into the station between"
+                         f" {lo:.4g} and {hi:.4g} Hz (not passive there)")
+        return "\n".join(lines)
+
+    def plot(self):
+        from rotorsim.lti.plotting import bode_figure
+        return bode_figure(self.f_hz, [
+            ("force / command", "N/V", [(self.name, self.hc, None)]),
+            ("force / motion", "N/m", [(self.name, self.hm, None)]),
+        ], title=f"actuator {self.name} ({self.type_name})")
+
+
+def run(args: argparse.Namespace) -> int:
+    from rotorsim.rig import load_rig
+
+    f = DEFAULT_F if args.freq_hz is None else np.asarray(args.freq_hz, dtype=float)
+    if np.any(f <= 0):
+        raise InputError([Problem("--freq-hz", [float(v) for v in f[f <= 0]],
+                                  "frequencies > 0 Hz", "command line")])
+    rig = load_rig(args.rig)
+    by_name = {a.name: a for a in rig.actuators}
+    if args.name not in by_name:
+        known = ", ".join(by_name) or "none"
+        raise InputError([Problem("NAME", args.name, f"an actuator of the rig (it has: {known})",
+                                  "command line")])
+    spec = by_name[args.name]
+    report = ActuatorReport(spec.name, spec.type, spec.model, f)
+    return emit_result(report, args, f"actuator_{spec.name}")
