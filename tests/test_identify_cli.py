@@ -127,3 +127,15 @@ def test_band_option(tmp_path):
     assert 20 <= report["band_hz"][0] and report["band_hz"][1] <= 2000
     assert main(["identify", str(DATA / "paper_g22.csv"), "--num-order", "1", "--den-order",
                  "2", "--band", "2000", "20"]) == 2
+
+
+def test_band_without_points_and_out_that_is_a_file(tmp_path):
+    from rotorsim.errors import InputError
+    with pytest.raises(InputError) as err:
+        identify(DATA / "paper_g22.csv", 1, 2, band_hz=(6000, 7000))
+    assert err.value.problems[0].key_path == "band_hz"
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    assert main(["identify", str(DATA / "paper_g22.csv"), "--num-order", "1", "--den-order",
+                 "2", "--out", str(afile)]) == 2
+    assert afile.read_text() == "x"

@@ -90,8 +90,10 @@ def _check_inputs(freq_hz, response, num_order, den_order, weights, source):
         bad("response", "NaN or inf", "a finite response")
     elif np.any(h == 0):
         bad("response", "0 at some frequency", "a nonzero response at every frequency")
+    if f.size == 0:
+        bad("points", 0, "measured points")
     w = None
-    if weights is not None:
+    if weights is not None and f.size:
         w = np.asarray(weights, dtype=float).ravel()
         if w.size != f.size:
             bad("weights", f"{w.size} values", f"one weight per frequency ({f.size})")

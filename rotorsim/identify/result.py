@@ -191,6 +191,11 @@ def _select_band(m: Measurement, band_hz) -> Measurement:
         raise InputError([Problem("band_hz", [lo, hi],
                                   "two frequencies 0 <= low < high, in Hz", "command line")])
     keep = (m.freq_hz >= lo) & (m.freq_hz <= hi)
+    if not keep.any():
+        raise InputError([Problem(
+            "band_hz", [lo, hi],
+            f"a band that holds measured points (the file covers {m.freq_hz[0]:g}.."
+            f"{m.freq_hz[-1]:g} Hz)", m.source)])
     return Measurement(m.freq_hz[keep], m.response[keep],
                        None if m.weights is None else m.weights[keep], m.source, m.columns)
 
