@@ -145,3 +145,13 @@ def test_orbit_major_axis_of_elliptical_orbit():
     r = np.hypot(x, y)
     assert major[0] == pytest.approx(r.max(), rel=1e-6)
     assert minor[0] == pytest.approx(r.min(), rel=1e-6)
+
+
+def test_numba_sweep_kernel_matches_lapack_twin():
+    from rotorsim.analysis.sweep import sweep_response
+    from rotorsim.analysis.system import prepare
+    system = prepare(rotorsim.load_rig(ROOT / "rigs" / "housing_example.yaml"))
+    speeds = np.linspace(0, 9500, 77)
+    a = sweep_response(system, speeds, kernel="numba")
+    b = sweep_response(system, speeds, kernel="lapack")
+    assert np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))

@@ -4,47 +4,47 @@ At spin speed Omega the synchronous response Q (q = Re(Q e^{i Omega t})) solves
 
     [K(Omega) - Omega^2 M + i Omega (C(Omega) + Omega G)] Q = Omega^2 F_u
 
-with band storage and one LAPACK band solve per speed.  Bearing coefficients
+with band storage, solved for all speeds in one compiled loop
+(:mod:`rotorsim.fe.sweep_kernels`).  Bearing coefficients
 that depend on speed are evaluated at each speed.
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..fe.banded import solve_band
+from ..fe.sweep_kernels import sweep_solve, sweep_solve_lapack
 from .stations import Probe, response_probes
 from .system import RPM, RotorSystem, prepare
 
 
-def synchronous_dynamic_stiffness(system: RotorSystem, speed_rpm: float, k_vals=None, c_vals=None):
-    """Band-stored dynamic stiffness at synchronous frequency (free DOFs)."""
-    m = system.mats
-    w = speed_rpm * RPM
-    Z = m.K - w * w * m.M + 1j * w * (m.C + w * m.G)
-    bw = m.bw
-    for entries, vals, factor in ((m.k_speed, k_vals, 1.0), (m.c_speed, c_vals, 1j * w)):
-        if entries.rows.size:
-            v = entries.values([speed_rpm])[0] if vals is None else vals
-            np.add.at(Z, (bw + entries.rows - entries.cols, entries.cols), factor * v)
-    return Z
+def sweep_response(system: RotorSystem, speeds_rpm, dofs=None, kernel: str = "numba") -> np.ndarray:
+    """Complex response at every speed, (n_speeds, n_out), on the free DOFs ``dofs``.
 
-
-def sweep_response(system: RotorSystem, speeds_rpm) -> np.ndarray:
-    """Complex response on the free DOFs at every speed, (n_speeds, n_free)."""
+    ``dofs`` defaults to all free DOFs.  ``kernel`` is ``numba`` (one compiled
+    loop over all speeds) or ``lapack`` (its plain twin, zgbsv per speed).
+    A speed at which Z is singular gives NaN there and a warning.
+    """
     speeds = np.asarray(speeds_rpm, float)
-    F = system.imbalance_force()
     m = system.mats
-    kv = m.k_speed.values(speeds) if m.k_speed.rows.size else [None] * speeds.size
-    cv = m.c_speed.values(speeds) if m.c_speed.rows.size else [None] * speeds.size
-    out = np.zeros((speeds.size, m.n), dtype=complex)
-    for k, s in enumerate(speeds):
-        w = s * RPM
-        if w == 0.0 or not np.any(F):
-            continue  # no imbalance force: no response
-        Z = synchronous_dynamic_stiffness(system, s, kv[k], cv[k])
-        out[k] = solve_band(Z, m.bw, w * w * F)
+    dofs = np.arange(m.n, dtype=np.int64) if dofs is None else np.asarray(dofs, dtype=np.int64)
+    F = system.imbalance_force()
+    out = np.zeros((speeds.size, dofs.size), dtype=complex)
+    if not np.any(F):
+        return out
+    kv = m.k_speed.values(speeds)
+    cv = m.c_speed.values(speeds)
+    args = (m.bw, speeds * RPM, F, m.k_speed.rows, m.k_speed.cols, kv,
+            m.c_speed.rows, m.c_speed.cols, cv, dofs, out)
+    if kernel == "numba":
+        failed = sweep_solve(*system.row_bands(), *args)
+    else:
+        failed = sweep_solve_lapack(m.K, m.M, m.C, m.G, *args)
+    if failed:
+        warnings.warn(f"dynamic stiffness singular at {failed} speed(s): response set to NaN there",
+                      RuntimeWarning, stacklevel=2)
     return out
 
 
@@ -136,9 +136,13 @@ def sweep(rig, speeds_rpm, at=()) -> SweepResult:
     """
     system = prepare(rig)
     speeds = np.asarray(speeds_rpm, float)
-    q = system.expand(sweep_response(system, speeds).T)   # (n_dof, n_speeds)
-    xd, yd = system.model.translational_dofs()
     probes: list[Probe] = response_probes(system, at)
+    xd, yd = system.model.translational_dofs()
+    wanted = np.unique(np.concatenate([xd, yd] + [p.dofs for p in probes]))  # model numbering
+    free_idx = system.reduced[wanted]
+    solved = sweep_response(system, speeds, dofs=free_idx[free_idx >= 0])
+    q = np.zeros((system.model.n_dof, speeds.size), dtype=complex)
+    q[wanted[free_idx >= 0]] = solved.T
     readings = np.array([p.read(q) for p in probes]).reshape(len(probes), speeds.size)
     return SweepResult(speed_rpm=speeds, node_positions=system.model.mesh.node_x, node_x=q[xd].T,
                        node_y=q[yd].T, probes=probes, readings=readings, rig_name=system.model.rig.name)

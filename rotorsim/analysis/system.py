@@ -1,7 +1,7 @@
 """A rotor prepared for analysis: model, free-DOF matrices and DOF indices."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -20,10 +20,19 @@ class RotorSystem:
     mats: GlobalMatrices        # on the free DOFs
     free: np.ndarray            # free DOFs in the model's numbering
     reduced: np.ndarray         # model DOF -> free index, -1 where fixed
+    _row_bands: tuple | None = field(default=None, repr=False)
 
     @property
     def n_nodes(self) -> int:
         return self.model.mesh.n_nodes
+
+    def row_bands(self):
+        """K, M, C, G in the row band layout of the sweep kernel (computed once)."""
+        if self._row_bands is None:
+            from ..fe.sweep_kernels import band_to_rows
+            self._row_bands = tuple(band_to_rows(a, self.mats.bw) for a in
+                                    (self.mats.K, self.mats.M, self.mats.C, self.mats.G))
+        return self._row_bands
 
     def node_translations(self) -> tuple[np.ndarray, np.ndarray]:
         """Free indices of node x and y DOFs (-1 where a support holds them)."""

@@ -39,9 +39,9 @@ class SpeedEntries:
     def values(self, speeds_rpm) -> np.ndarray:
         """(n_speeds, n_entries) signed values at every speed."""
         speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
-        table = np.array([c.at(speeds) for c in self.coefficients]).reshape(len(self.coefficients), -1)
-        if not self.coefficients:
-            return np.zeros((speeds.size, 0))
+        if not self.coefficients or not self.rows.size:
+            return np.zeros((speeds.size, self.rows.size))
+        table = np.array([np.broadcast_to(c.at(speeds), speeds.shape) for c in self.coefficients])
         return (table[self.which] * self.signs[:, None]).T
 
 
@@ -112,7 +112,7 @@ def _speed_entries(items) -> SpeedEntries:
             index[id(coef)] = len(coefs)
             coefs.append(coef)
         which.append(index[id(coef)])
-    arr = lambda k, dt: np.array([it[k] for it in items], dtype=dt)  # noqa: E731
+    arr = lambda k, dt: np.array([it[k] for it in items], dtype=dt).reshape(-1)  # noqa: E731
     return SpeedEntries(rows=arr(1, np.int64), cols=arr(2, np.int64), signs=arr(3, float),
                         which=np.array(which, dtype=np.int64), coefficients=coefs)
 

@@ -230,6 +230,9 @@ def fit_transfer_function(freq_hz, response, num_order: int, den_order: int, wei
     n, m = int(num_order), int(den_order)
     w = 2 * np.pi * f
     if freq_scale_hz is not None:
+        if not (np.isfinite(freq_scale_hz) and freq_scale_hz > 0):
+            raise InputError([Problem("freq_scale_hz", freq_scale_hz, "a frequency > 0 Hz",
+                                      source)])
         w0 = 2 * np.pi * float(freq_scale_hz)
     else:
         pos = w[w > 0]
@@ -267,7 +270,7 @@ def fit_transfer_function(freq_hz, response, num_order: int, den_order: int, wei
         d_prev = P.polyval(x, den_x)
 
     cost, num_x, den_x, info.reflected = best
-    if stable and m:
+    if m:  # the best N for the final D under the true error, not SK's reweighted one
         num_x = _refit_numerator(x, h, n, den_x, base_w)
         cost = _cost(x, h, num_x, den_x, base_w, norm_w)
     if polish and m:

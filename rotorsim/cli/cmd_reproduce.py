@@ -1,0 +1,29 @@
+"""``rotorsim reproduce FIGURE ...``: reproduce one of the seed paper's figures.
+
+The figures are the modules of :mod:`rotorsim.reproduce`, found at start-up.
+"""
+from __future__ import annotations
+
+import argparse
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("reproduce", help="reproduce a figure of the seed paper",
+                       description="Reproduce a figure of the seed paper (Tang et al. 1997).")
+    figures = p.add_subparsers(dest="figure", metavar="FIGURE")
+    figures.required = True
+    from ..reproduce import figure_modules
+
+    for fig in figure_modules():
+        fp = figures.add_parser(fig.name, help=fig.help, description=fig.help)
+        if fig.module is None:
+            fp.set_defaults(func=_unavailable(fig.name, fig.error))
+            continue
+        fig.module.add_arguments(fp)
+        fp.set_defaults(func=fig.module.run)
+
+
+def _unavailable(name: str, error: str):
+    def run(args: argparse.Namespace) -> int:
+        raise RuntimeError(f"figure {name} could not be loaded: {error}")
+    return run
