@@ -1,5 +1,10 @@
-"""Fig. 9: piezo stack tip displacement per volt, derived (both mass forms) vs printed Eq. 53;
-and the hydraulic block's G21_inv, G22 as printed (Eqs. 66-67) vs realized."""
+"""Fig. 9: piezo stack displacement per volt, derived model vs printed Eq. 53 (and Eqs. 66-67).
+
+The derived two-mode model in both mass forms against the printed Eq. 53, with
+the table of coefficient ratios; and the hydraulic block's G21_inv and G22 as
+printed (Eqs. 66-67, read with + b s^2) against their realized state space, the
+fits the paper's Figs. 14-15 show.
+"""
 from __future__ import annotations
 
 import numpy as np
