@@ -9,8 +9,8 @@
 from .base import Actuator  # noqa: F401
 from .registry import (  # noqa: F401
     ENTRY_POINT_GROUP, ActuatorLoadError, ActuatorTypeInfo, available_actuator_types,
-    get_actuator_type,
+    available_types, get_actuator_type,
 )
 
 __all__ = ["Actuator", "ActuatorTypeInfo", "ActuatorLoadError", "ENTRY_POINT_GROUP",
-           "available_actuator_types", "get_actuator_type"]
+           "available_actuator_types", "available_types", "get_actuator_type"]

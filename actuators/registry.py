@@ -126,3 +126,8 @@ def available_actuator_types() -> list[ActuatorTypeInfo]:
             continue
         out.append(ActuatorTypeInfo(ep.name, cls.description, source))
     return out
+
+
+def available_types() -> list[str]:
+    """Names of the types that load (for messages such as "expected one of ...")."""
+    return sorted(t.name for t in available_actuator_types() if t.error is None)

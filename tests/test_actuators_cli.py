@@ -102,6 +102,14 @@ def test_unknown_actuator_and_bad_frequency_are_refused(rig, capsys):
     assert "--freq-hz" in capsys.readouterr().err
 
 
+def test_rig_with_unknown_type_lists_the_known_ones(tmp_path, capsys):
+    path = tmp_path / "typo.yaml"
+    path.write_text(RIG.replace("type: pusher", "type: pushr"))
+    assert main(["actuator", str(path), "ax1"]) == 2
+    err = capsys.readouterr().err
+    assert "actuators[1].type" in err and "pushr" in err and "pusher" in err
+
+
 def test_rig_with_bad_actuator_params_is_refused(tmp_path, capsys):
     path = tmp_path / "bad.yaml"
     path.write_text(RIG.replace("den: [1.0, 1.285e-4, 1.2638e-8]", "den: [1.0, 1.285e-4, -1.2638e-8]"))
