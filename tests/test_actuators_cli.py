@@ -2,12 +2,11 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
 
-import numpy as np
 import pytest
 
 from rotorsim.cli import main
+from test_actuators_registry import example_plugin  # noqa: F401  (installs the example)
 
 RIG = """\
 name: actuator test rig
@@ -118,9 +117,7 @@ def test_rig_with_bad_actuator_params_is_refused(tmp_path, capsys):
     assert "actuators[0].params.hydraulic.G21_inv.den" in err and "right-half-plane" in err
 
 
-def test_example_plugin_runs_in_a_rig(tmp_path):
-    pytest.importorskip("rotorsim_example_actuator", reason="example plug-in not installed;"
-                        " test_actuators_registry installs it")
+def test_example_plugin_runs_in_a_rig(tmp_path, example_plugin):  # noqa: F811
     path = tmp_path / "vc.yaml"
     path.write_text(RIG + VOICE_COIL)
     r = subprocess.run([sys.executable, "-m", "rotorsim", "actuator", str(path), "vc",
