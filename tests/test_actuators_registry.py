@@ -149,3 +149,24 @@ def test_rotorsim_actuators_lists_example_plugin(example_plugin):
     line = next(ln for ln in out.stdout.splitlines() if ln.startswith("voice_coil"))
     assert "electrodynamic shaker" in line
     assert "entry point rotorsim-example-actuator:rotorsim_example_actuator" in line
+
+
+def test_rig_using_a_broken_plugin_is_refused_with_its_error(broken_plugins):
+    from rotorsim.errors import InputError
+    from rotorsim.rig import rig_from_dict
+
+    rig = {"name": "r", "materials": {"steel": {"E": 2.11e11, "nu": 0.3, "rho": 7810.0}},
+           "shaft": [{"length": 0.5, "od": 0.03, "material": "steel", "elements": 2}],
+           "bearings": [{"name": "b1", "x": 0.0, "kxx": 1e7, "kyy": 1e7},
+                        {"name": "b2", "x": 0.5, "kxx": 1e7, "kyy": 1e7}],
+           "actuators": [{"name": "a", "type": "exploding", "x": 0.25, "direction": "x",
+                          "params": {}},
+                         {"name": "b", "type": "fine_spring", "x": 0.25, "direction": "y",
+                          "params": {}}]}
+    with pytest.raises(InputError) as info:
+        rig_from_dict(rig)
+    (p,) = info.value.problems
+    assert p.key_path == "actuators[0].type"
+    assert "exploding" in p.expected and "explodes on import" in p.expected
+    rig["actuators"] = rig["actuators"][1:]
+    assert rig_from_dict(rig).actuators[0].model.static_gains() == (1.0, -1.0e5)
