@@ -1,0 +1,101 @@
+"""Steady-state imbalance response with actuators attached and loops closed.
+
+At each speed the actuators' and loops' transfer functions are evaluated at the
+synchronous frequency s = i Omega and enter the dynamic stiffness exactly (no
+reduction): passive actuator terms on the diagonal, loop terms coupling the
+actuator DOF with the sensor DOF (:meth:`rotorsim.control.wiring.Wiring.entries`).
+"""
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from ..control.wiring import Wiring, wire
+from ..fe.banded import band_to_sparse
+from .stations import response_probes
+from .sweep import SweepResult, sweep as open_loop_sweep
+from .system import RPM, RotorSystem, prepare
+
+
+def dynamic_stiffness(system: RotorSystem, speed_rpm: float) -> sp.csc_matrix:
+    """Synchronous dynamic stiffness of the rotor alone (free DOFs), sparse."""
+    m = system.mats
+    w = speed_rpm * RPM
+    K, C = m.stiffness_damping_at(speed_rpm)
+    return band_to_sparse(K - w * w * m.M + 1j * w * (C + w * m.G), m.bw).tocsc()
+
+
+def closed_loop_response(system: RotorSystem, wiring: Wiring, speeds_rpm, avc: bool):
+    """Free-DOF response (n_speeds, n_free) and actuator commands (n_speeds, n_act), in V."""
+    speeds = np.asarray(speeds_rpm, float)
+    F = system.imbalance_force()
+    n = system.mats.n
+    out = np.zeros((speeds.size, n), complex)
+    cmd = np.zeros((speeds.size, len(wiring.actuators)), complex)
+    for k, s in enumerate(speeds):
+        w = s * RPM
+        if w == 0.0:
+            continue
+        rows, cols, vals = wiring.entries(1j * w, avc)
+        Z = dynamic_stiffness(system, s) + sp.coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsc()
+        try:
+            q = splu(Z.tocsc()).solve(w * w * F)
+        except RuntimeError:  # exactly singular: an undamped resonance hit on the grid
+            out[k] = np.nan
+            cmd[k] = np.nan
+            continue
+        out[k] = q
+        if avc:
+            for i, d, g in wiring.command_per_motion(1j * w):
+                cmd[k, i] += g * q[d]
+    return out, cmd
+
+
+@dataclass
+class ClosedLoopSweepResult(SweepResult):
+    """A :class:`SweepResult` with the actuators attached; ``commands`` in V."""
+
+    avc: bool = True
+    actuator_names: tuple = ()
+    commands: np.ndarray | None = None     # (n_actuators, n_speeds) complex
+
+    def to_dict(self) -> dict:
+        d = super().to_dict()
+        d["avc"] = "on" if self.avc else "off"
+        if self.commands is not None:
+            d["commands"] = [{"actuator": a, "amplitude_v": np.abs(c).tolist()}
+                             for a, c in zip(self.actuator_names, self.commands)]
+        return d
+
+
+def sweep(rig, speeds_rpm, at=(), avc: bool | None = None) -> SweepResult:
+    """Imbalance response over speed, with the rig's actuators and controller.
+
+    ``avc`` True closes the loops, False leaves the actuators attached with zero
+    command (passive), None means True when the rig has a controller.  A rig
+    without actuators gives the plain :func:`rotorsim.analysis.sweep.sweep`.
+    """
+    system = prepare(rig)
+    wiring = wire(system)
+    if wiring.empty:
+        return open_loop_sweep(system, speeds_rpm, at=at)
+    has_ctrl = system.model.rig.controller is not None
+    avc = has_ctrl if avc is None else bool(avc and has_ctrl)
+    speeds = np.asarray(speeds_rpm, float)
+    free_q, cmd = closed_loop_response(system, wiring, speeds, avc)
+    q = system.expand(free_q.T)
+    xd, yd = system.model.translational_dofs()
+    probes = response_probes(system, at)
+    readings = np.array([p.read(q) for p in probes]).reshape(len(probes), speeds.size)
+    limit = wiring.command_limit
+    if avc and limit is not None and np.nanmax(np.abs(cmd)) > limit:
+        warnings.warn(f"commands reach {np.nanmax(np.abs(cmd)):.3g} V, above the command_limit "
+                      f"{limit:g} V: the steady state is linear and does not saturate", RuntimeWarning)
+    return ClosedLoopSweepResult(
+        speed_rpm=speeds, node_positions=system.model.mesh.node_x, node_x=q[xd].T, node_y=q[yd].T,
+        probes=probes, readings=readings, rig_name=system.model.rig.name, avc=avc,
+        actuator_names=tuple(p.name for p in wiring.actuators), commands=cmd.T)

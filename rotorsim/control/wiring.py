@@ -1,0 +1,110 @@
+"""Actuators, sensors and loops wired to the rotor's DOFs: the one place where the
+closed loop is assembled, for the steady-state sweep, stability and run-up alike.
+
+Rotor side: an actuator at free DOF ``a`` with line-of-action sign ``sigma`` sees
+motion ``m = sigma q[a]`` and puts force ``sigma F`` on DOF ``a``.  A sensor reads
+``sigma_j q[d_j]`` through its own transfer function.  The rotor never learns
+which actuator it carries: it only offers input and output vectors.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError, Problem
+from .blocks import LoopPath, controller_transfer, loop_path, sensor_transfer
+
+
+@dataclass(frozen=True)
+class ActuatorPort:
+    name: str
+    model: object        # an actuators.Actuator
+    dof: int             # free-DOF index
+    sign: float
+
+
+@dataclass(frozen=True)
+class Loop:
+    sensor: str
+    actuator: int        # index into Wiring.actuators
+    dof: int             # the sensor's free DOF
+    sign: float
+    path: LoopPath       # motion -> command contribution (before the minus sign)
+
+
+@dataclass(frozen=True)
+class Wiring:
+    actuators: tuple
+    loops: tuple
+    command_limit: float | None = None
+
+    @property
+    def empty(self) -> bool:
+        return not self.actuators
+
+    def entries(self, s: complex, avc: bool):
+        """(rows, cols, values) to add to the dynamic stiffness at Laplace ``s``.
+
+        Passive: ``Z[a, a] -= H_m(s)``.  Active: ``Z[a_i, d_j] += s_i s_j H_c(s) L(s)``.
+        """
+        rows, cols, vals = [], [], []
+        hc = []
+        for port in self.actuators:
+            c, m = port.model.transfer(np.array([s]))
+            hc.append(complex(c[0]))
+            rows.append(port.dof)
+            cols.append(port.dof)
+            vals.append(-complex(m[0]))
+        if avc:
+            for lp in self.loops:
+                port = self.actuators[lp.actuator]
+                rows.append(port.dof)
+                cols.append(lp.dof)
+                vals.append(port.sign * lp.sign * hc[lp.actuator] * complex(lp.path(s)))
+        return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), np.array(vals, complex)
+
+    def command_per_motion(self, s: complex):
+        """(n_actuators, n_dofs-sparse) map: command u_i = sum_l -L_l(s) sign_l q[d_l]."""
+        return [(lp.actuator, lp.dof, -lp.sign * complex(lp.path(s))) for lp in self.loops]
+
+
+def wire(system) -> Wiring:
+    """Resolve the rig's actuators, sensors and controller loops onto ``system``'s DOFs."""
+    rig = system.model.rig
+    problems = []
+
+    def free_dof(station, direction, what):
+        d, sign = system.model.station_dof(station, direction)
+        r = int(system.reduced[d])
+        if r < 0:
+            problems.append(Problem(what, station.describe(), "a station whose motion is not held by a support",
+                                    rig.source))
+        return r, sign
+
+    ports = []
+    for i, a in enumerate(rig.actuators):
+        if a.model is None:
+            problems.append(Problem(f"actuators[{i}]", a.type, "a loaded actuator model", rig.source))
+            continue
+        dof, sign = free_dof(a.station, a.direction, f"actuators[{i}].x")
+        ports.append(ActuatorPort(a.name, a.model, dof, sign))
+    loops = []
+    limit = None
+    if rig.controller is not None:
+        ctrl = controller_transfer(rig.controller)
+        limit = rig.controller.params.get("command_limit")
+        sensors = {s.name: s for s in rig.sensors}
+        index = {p.name: k for k, p in enumerate(ports)}
+        for k, lp in enumerate(rig.controller.loops):
+            s = sensors[lp.sensor]
+            dof, sign = free_dof(s.station, s.direction, f"controller.loops[{k}].sensor")
+            try:
+                path = loop_path(lp.gain, ctrl, sensor_transfer(s))
+            except ValueError as err:
+                problems.append(Problem(f"controller.loops[{k}]", lp.sensor, str(err), rig.source))
+                continue
+            loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path))
+    if problems:
+        raise InputError(problems)
+    return Wiring(tuple(ports), tuple(loops), None if limit is None else float(limit))
