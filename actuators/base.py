@@ -26,6 +26,10 @@ from rotorsim.lti import (
 )
 
 
+def _share_poles(a: np.ndarray, b: np.ndarray, rtol: float = 1e-8) -> bool:
+    return any(abs(p - q) <= rtol * max(abs(q), 1e-300) for p in a for q in b)
+
+
 class Actuator:
     """Base class of actuator plug-ins (see the module docstring).
 
@@ -74,8 +78,11 @@ class Actuator:
         """Minimal, well-conditioned realization; inputs [command, motion], output [force]."""
         hc, hm = self.channels()
         joined = join_inputs(realize(hc), realize(hm))
-        # the two channels may share poles (a common denominator): drop the duplicates
-        return balance(minreal(joined)) if joined.n_states else joined
+        if not _share_poles(hc.poles(), hm.poles()):
+            # minimal channels with distinct poles: the joined system is minimal already
+            return joined
+        # a common denominator would otherwise be realized twice
+        return balance(minreal(joined))
 
     # -- conveniences built on the interface -------------------------------
     def frequency_response(self, f_hz) -> tuple[np.ndarray, np.ndarray]:

@@ -72,6 +72,18 @@ def test_minreal_removes_shared_poles_between_inputs():
     assert relative_error(red.freqresp(F), joined.freqresp(F)) < 1e-8
 
 
+def test_minreal_does_not_lose_a_small_channel():
+    # N/V ~ 1e-6 beside N/m ~ 1e9 through different poles: nothing may be dropped
+    a = tf([1.0e-6], [1.0, 1.0e-3, 1.0e-7])
+    b = tf([-1.0e9], [1.0, 5.0e-4])
+    joined = join_inputs(realize(a), realize(b))
+    red = minreal(joined)
+    assert red.n_states == 3
+    # orthogonal steps mix the two scales: accuracy of the weak channel drops, within 1e-6
+    assert relative_error(red.freqresp(F)[:, 0, 0], a.freqresp(F)) < 1e-6
+    assert relative_error(red.freqresp(F)[:, 0, 1], b.freqresp(F)) < 1e-9
+
+
 def test_minreal_keeps_minimal_systems():
     sys = realize(CASES["zpk_mixed"])
     assert minreal(sys).n_states == sys.n_states

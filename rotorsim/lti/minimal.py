@@ -15,10 +15,13 @@ def _controllable_basis(A: np.ndarray, B: np.ndarray, tol: float) -> np.ndarray:
     """
     n = A.shape[0]
     scale_a = max(np.linalg.norm(A, 2), 1e-300)
-    scale_b = max(np.linalg.norm(B, 2), 1e-300)
+    # each input on its own scale: channels in V and in m may differ by many decades,
+    # and scaling an input changes nothing about what it can reach
+    norms = np.linalg.norm(B, axis=0)
+    B = B[:, norms > 0] / norms[norms > 0]
     T = np.eye(n)
     At = A / scale_a
-    block = B / scale_b
+    block = B
     done = 0
     while done < n:
         U, s, _ = np.linalg.svd(block, full_matrices=True)

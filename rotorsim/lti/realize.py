@@ -192,4 +192,10 @@ def balance(sys: StateSpace, iterations: int = 50) -> StateSpace:
                 changed = True
         if not changed:
             break
+    # one common factor for all states (A unchanged): input and output sides of equal size,
+    # so that a weak channel beside a strong one is not mistaken for numerical noise
+    nb, nc = np.linalg.norm(B), np.linalg.norm(C)
+    if nb > 0 and nc > 0:
+        f = 2.0 ** np.round(0.5 * np.log2(nb / nc))
+        B, C = B / f, C * f
     return StateSpace(A, B, C, sys.D)
