@@ -137,7 +137,8 @@ class ParamChecker:
         self.add(_join(full, "den"), h.den.tolist(),
                  f"a stable block, but {block} has a right-half-plane pole at {text}."
                  " A fit written in j*omega reads '- b omega^2' as '+ b s^2'."
-                 " Set allow_unstable: true only if an unstable block is intended")
+                 f" Set {self.path('allow_unstable')}: true only if an unstable block is"
+                 " intended")
         return False
 
     def _coefficients(self, spec: Mapping, key: str, full: str):
