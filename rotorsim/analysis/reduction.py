@@ -1,0 +1,111 @@
+"""Modal reduction of the supported rotor, with static correction vectors.
+
+Basis ``T`` (free DOFs x r): the ``n_modes`` lowest undamped modes of the
+non-rotating rotor at a reference speed (symmetric part of K, with M), plus the
+static deflections ``K^-1 b`` under each actuator's unit force and under the
+imbalance pattern (residual flexibility: the static response to those forces is
+exact in the reduced model).  The combined set is made M-orthonormal by a Ritz
+step.  Gyroscopic, damping and speed-dependent bearing terms are projected,
+never dropped, so the reduced model keeps the full model's speed dependence.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.sparse.linalg import eigsh, splu
+
+from ..fe.banded import band_to_sparse
+from .system import RPM, RotorSystem, prepare
+
+
+@dataclass
+class ReducedRotor:
+    T: np.ndarray                 # (n_free, r)
+    K0: np.ndarray                # speed-independent stiffness, (r, r)
+    C0: np.ndarray
+    G: np.ndarray
+    k_parts: list                 # [(Coefficient, (r, r) matrix)]
+    c_parts: list
+    n_modes: int
+
+    @property
+    def size(self) -> int:
+        return self.T.shape[1]
+
+    def matrices_at(self, speed_rpm: float):
+        """(M, D, K) at ``speed_rpm``; M is the identity (M-orthonormal basis)."""
+        K = self.K0 + sum((c.at(speed_rpm) * P for c, P in self.k_parts), np.zeros_like(self.K0))
+        C = self.C0 + sum((c.at(speed_rpm) * P for c, P in self.c_parts), np.zeros_like(self.C0))
+        return np.eye(self.size), C + speed_rpm * RPM * self.G, K
+
+
+def _project_entries(entries, T):
+    parts = {}
+    for row, col, sign, w in zip(entries.rows, entries.cols, entries.signs, entries.which):
+        parts.setdefault(int(w), np.zeros((T.shape[1],) * 2))
+        parts[int(w)] += sign * np.outer(T[row], T[col])
+    return [(entries.coefficients[w], P) for w, P in parts.items()]
+
+
+def reduce_rotor(rig, n_modes: int = 20, ref_speed_rpm: float = 0.0, force_patterns=None,
+                 wiring=None) -> ReducedRotor:
+    """Build the reduced rotor.
+
+    ``force_patterns`` (n_free, k) are extra static-correction loads; the
+    imbalance pattern and, with ``wiring``, every actuator's unit force are
+    always included.
+    """
+    system: RotorSystem = prepare(rig)
+    m = system.mats
+    K, C = m.stiffness_damping_at(ref_speed_rpm)
+    Ks = band_to_sparse(K, m.bw)
+    Ks = ((Ks + Ks.T) * 0.5).tocsc()
+    Ms = band_to_sparse(m.M, m.bw).tocsc()
+    n = m.n
+    k = min(n_modes, n - 2)
+    if n <= 400:
+        _, phi = sla.eigh(Ks.toarray(), Ms.toarray(), subset_by_index=[0, k - 1])
+    else:
+        _, phi = eigsh(Ks, k=k, M=Ms, sigma=0.0, which="LM")
+    loads = [system.imbalance_force().real, system.imbalance_force().imag]
+    if wiring is not None:
+        for port in wiring.actuators:
+            e = np.zeros(n)
+            e[port.dof] = 1.0
+            loads.append(e)
+    if force_patterns is not None:
+        loads.extend(np.asarray(force_patterns, float).T)
+    loads = [f for f in loads if np.any(f)]
+    if loads:
+        try:
+            static = splu(Ks).solve(np.array(loads).T)
+        except RuntimeError:  # free-free: shift off the rigid-body modes
+            static = splu((Ks + 1e-6 * Ks.diagonal().mean() * Ms).tocsc()).solve(np.array(loads).T)
+        basis = np.hstack([phi, static])
+    else:
+        basis = phi
+    # M-orthonormal, well-conditioned: drop directions the modes already span
+    Mb = basis.T @ (Ms @ basis)
+    w, V = np.linalg.eigh(Mb)
+    keep = w > 1e-12 * w.max()
+    Q = basis @ (V[:, keep] / np.sqrt(w[keep]))
+    Kr = Q.T @ (Ks @ Q)
+    _, R = sla.eigh(0.5 * (Kr + Kr.T))
+    T = Q @ R
+    K0 = T.T @ (band_to_sparse(m.K, m.bw) @ T)
+    C0 = T.T @ (band_to_sparse(m.C, m.bw) @ T)
+    G = T.T @ (band_to_sparse(m.G, m.bw) @ T)
+    return ReducedRotor(T=T, K0=K0, C0=C0, G=G, k_parts=_project_entries(m.k_speed, T),
+                        c_parts=_project_entries(m.c_speed, T), n_modes=k)
+
+
+def reduced_modes(reduced: ReducedRotor, speed_rpm: float, count: int):
+    """Damped eigenvalues of the reduced rotor (no actuators), ascending frequency."""
+    M, D, K = reduced.matrices_at(speed_rpm)
+    r = reduced.size
+    A = np.block([[np.zeros((r, r)), np.eye(r)], [-K, -D]])
+    lam = np.linalg.eigvals(A)
+    lam = lam[lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)]
+    return lam[np.argsort(lam.imag)][:count]

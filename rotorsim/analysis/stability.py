@@ -1,0 +1,115 @@
+"""Closed-loop stability over speed: eigenvalues of rotor + actuators + loops."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..control.state_space import closed_loop
+from ..control.wiring import wire
+from ..fe.banded import band_to_sparse
+from .eigen import system_at
+from .reduction import reduce_rotor
+from .system import prepare
+
+FULL_LIMIT = 400   # free DOFs up to which the full model is used
+
+
+def closed_loop_poles(system, wiring, speed_rpm, avc, reduced=None) -> np.ndarray:
+    """All closed-loop eigenvalues at one speed (full model, or ``reduced``)."""
+    if reduced is None:
+        M, K, D = system_at(system.mats, speed_rpm)
+        Md, Kd, Dd = (band_to_sparse(a, system.mats.bw).toarray() for a in (M, K, D))
+        return closed_loop(Md, Dd, Kd, None, wiring, avc).poles()
+    M, D, K = reduced.matrices_at(speed_rpm)
+    return closed_loop(M, D, K, reduced.T, wiring, avc).poles()
+
+
+def _ranges(speeds, flags):
+    out, start = [], None
+    for s, f in zip(speeds, flags):
+        if f and start is None:
+            start = s
+        if not f and start is not None:
+            out.append((float(start), float(prev)))
+            start = None
+        prev = s
+    if start is not None:
+        out.append((float(start), float(speeds[-1])))
+    return out
+
+
+@dataclass
+class StabilityResult:
+    speed_rpm: np.ndarray
+    frequency_hz: np.ndarray     # of the least-damped mode at each speed
+    damping_ratio: np.ndarray
+    max_real_part: np.ndarray    # 1/s, largest real part of any pole
+    unstable_ranges: list = field(default_factory=list)
+    avc: bool = True
+    model: str = "full"
+    rig_name: str = ""
+
+    @property
+    def stable(self) -> bool:
+        return not self.unstable_ranges
+
+    def to_dict(self) -> dict:
+        return {"speed_rpm": self.speed_rpm.tolist(), "avc": "on" if self.avc else "off",
+                "model": self.model, "stable": self.stable,
+                "least_damped": {"frequency_hz": self.frequency_hz.tolist(),
+                                 "damping_ratio": self.damping_ratio.tolist()},
+                "max_real_part_per_s": self.max_real_part.tolist(),
+                "unstable_ranges_rpm": [list(r) for r in self.unstable_ranges],
+                "min_damping_ratio": float(np.min(self.damping_ratio))}
+
+    def csv_table(self):
+        return (["speed_rpm", "least_damped_frequency_hz", "least_damped_damping_ratio", "max_real_part_per_s"],
+                [[float(s), float(f), float(z), float(r)] for s, f, z, r in
+                 zip(self.speed_rpm, self.frequency_hz, self.damping_ratio, self.max_real_part)])
+
+    def summary(self) -> str:
+        k = int(np.argmin(self.damping_ratio))
+        lines = [f"{self.rig_name}: closed-loop stability (AVC {'on' if self.avc else 'off'}, {self.model} model), "
+                 f"{self.speed_rpm[0]:g}..{self.speed_rpm[-1]:g} rpm",
+                 f"  least damped: zeta {self.damping_ratio[k]:.5f} at {self.frequency_hz[k]:.2f} Hz, "
+                 f"{self.speed_rpm[k]:g} rpm"]
+        if self.stable:
+            lines.append("  stable over the whole range")
+        for a, b in self.unstable_ranges:
+            lines.append(f"  UNSTABLE from {a:g} to {b:g} rpm")
+        return "\n".join(lines)
+
+    def plot(self):
+        from ..plots.stability import plot_stability
+        return plot_stability(self)
+
+
+def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = None) -> StabilityResult:
+    """Least-damped closed-loop mode at each speed, and the unstable speed ranges.
+
+    The full model is used up to ``FULL_LIMIT`` free DOFs, else (or when
+    ``n_modes`` is given) the reduced rotor of :mod:`rotorsim.analysis.reduction`.
+    A pole counts as unstable when its real part exceeds 1e-9 of its magnitude.
+    """
+    system = prepare(rig)
+    wiring = wire(system)
+    has_ctrl = system.model.rig.controller is not None
+    avc = has_ctrl if avc is None else bool(avc and has_ctrl)
+    reduced = None
+    if n_modes is not None or system.mats.n > FULL_LIMIT:
+        reduced = reduce_rotor(system, n_modes=n_modes or 30, wiring=wiring)
+    speeds = np.asarray(speeds_rpm, float)
+    f, z, mr = (np.zeros(speeds.size) for _ in range(3))
+    for k, s in enumerate(speeds):
+        lam = closed_loop_poles(system, wiring, s, avc, reduced)
+        zeta = -lam.real / np.maximum(np.abs(lam), 1e-300)
+        j = int(np.argmin(zeta))
+        f[k], z[k], mr[k] = abs(lam[j].imag) / (2 * np.pi), zeta[j], np.max(lam.real)
+        mr[k] = np.max(lam.real)
+    tol = 1e-9
+    unstable = [bool(np.max(r) > 0 and zz < -tol) for r, zz in zip(mr, z)]
+    return StabilityResult(speed_rpm=speeds, frequency_hz=f, damping_ratio=z, max_real_part=mr,
+                           unstable_ranges=_ranges(speeds, unstable), avc=avc,
+                           model="full" if reduced is None else f"reduced ({reduced.size} coordinates)",
+                           rig_name=system.model.rig.name)
