@@ -114,3 +114,47 @@ def test_pole_table_frequency_and_damping():
     (info,) = pole_table([p, np.conj(p)])
     assert info.frequency_hz == pytest.approx(1234.0)
     assert info.damping_ratio == pytest.approx(zeta)
+
+
+def _random_system(rng):
+    """Poles and zeros spread over 1 Hz .. 50 kHz, some lightly damped, some repeated."""
+    def roots(count, stable=True):
+        out = []
+        while len(out) < count:
+            w = 2 * np.pi * 10 ** rng.uniform(0.0, np.log10(5e4))
+            if len(out) + 1 < count and rng.random() < 0.6:
+                zeta = 10 ** rng.uniform(-3.5, -0.05)
+                re = -zeta * w if stable else rng.choice([-1, 1]) * zeta * w
+                pair = re + 1j * w * np.sqrt(1 - zeta ** 2)
+                out += [pair, np.conj(pair)]
+            else:
+                out.append(-w if stable or rng.random() < 0.5 else w)
+                if rng.random() < 0.15 and len(out) < count:
+                    out.append(out[-1])  # a repeated real root
+        return out
+    n = int(rng.integers(1, 7))
+    poles = roots(n)
+    zeros = roots(int(rng.integers(0, n + 1)), stable=False)
+    return zpk(zeros, poles, 10 ** rng.uniform(-8, 8))
+
+
+def test_random_systems_survive_realization():
+    # Pointwise 1e-6 wherever |H| is within six decades of its peak.  Deeper than that (a
+    # notch, or a response falling 14 decades), any state-space evaluation forms the output
+    # as a small difference of larger internal signals and loses relative digits; there
+    # the bound is 1e-12 of the peak.
+    rng = np.random.default_rng(20261212)
+    s = 2j * np.pi * F
+    strict = 0
+    for _ in range(300):
+        h = _random_system(rng)
+        sys = realize(h)
+        assert sys.n_states == h.order
+        got, want = sys(s)[:, 0, 0], h(s)
+        floor = 1e-6 * np.abs(want).max()
+        assert np.all(np.abs(got - want) <= 1e-6 * np.maximum(np.abs(want), floor)), h
+        strict += relative_error(got, want) < 1e-6
+        p_tf, p_ss = np.sort_complex(h.poles()), np.sort_complex(sys.poles())
+        # repeated roots are only determined to about sqrt(eps)
+        assert np.allclose(p_ss, p_tf, rtol=1e-6, atol=1e-6 * np.abs(p_tf).max()), h
+    assert strict >= 270  # most meet 1e-6 pointwise everywhere, notches included
