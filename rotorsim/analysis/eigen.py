@@ -15,7 +15,10 @@ from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigs
 from ..fe.assembly import GlobalMatrices
 from ..fe.banded import BandLU, band_to_sparse
 
-DENSE_LIMIT = 240   # free DOFs up to which a dense eig of everything is cheaper
+# Free DOFs up to which a dense eig of everything is used.  Measured on the
+# benchmark rotor (benchmarks/): shift-invert ARPACK is already faster from about
+# 40 free DOFs (44 DOFs: 8 ms vs 32 ms; 204 DOFs: 16 ms vs 330 ms dense).
+DENSE_LIMIT = 40
 RPM = 2.0 * np.pi / 60.0
 
 
@@ -149,7 +152,9 @@ def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydof
     to normalize shapes and to split degenerate pairs.
     """
     M, K, D = system_at(mats, speed_rpm)
-    if method == "dense" or (method == "auto" and mats.n <= DENSE_LIMIT):
+    # ARPACK cannot return (nearly) all eigenvalues: small models go dense
+    small = mats.n <= DENSE_LIMIT or 2 * count + 6 >= 2 * mats.n - 2
+    if method == "dense" or (method == "auto" and small):
         lam, vec = _dense_modes(M, K, D, mats.bw)
     else:
         lam, vec = _sparse_modes(M, K, D, mats.bw, count)
