@@ -7,7 +7,7 @@ Examples
 >>> rotorsim.modes(rig, 4000.0).to_dict()["modes"][0]             # doctest: +SKIP
 >>> rotorsim.campbell(rig, np.linspace(0, 10000, 41)).critical_speeds_rpm  # doctest: +SKIP
 """
-from .analysis import campbell, modes, prepare, sweep  # noqa: F401
+from .analysis import campbell, modes, prepare, reduce_rotor, runup, stability, sweep  # noqa: F401
 from .errors import InputError, Problem  # noqa: F401
 
 __version__ = "0.1.0"

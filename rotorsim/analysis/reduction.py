@@ -109,3 +109,68 @@ def reduced_modes(reduced: ReducedRotor, speed_rpm: float, count: int):
     lam = np.linalg.eigvals(A)
     lam = lam[lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)]
     return lam[np.argsort(lam.imag)][:count]
+
+
+def reduced_sweep(reduced: ReducedRotor, system, speeds_rpm, wiring=None, avc: bool = False) -> np.ndarray:
+    """Steady-state imbalance response of the reduced model on the free DOFs (n_speeds, n_free)."""
+    from ..control.state_space import closed_loop
+
+    F = system.imbalance_force()
+    out = np.zeros((len(speeds_rpm), reduced.T.shape[0]), complex)
+    for k, s in enumerate(speeds_rpm):
+        w = s * RPM
+        M, D, K = reduced.matrices_at(s)
+        if wiring is None or wiring.empty:
+            eta = np.linalg.solve(K - w * w * M + 1j * w * D, reduced.T.T @ F * w * w)
+        else:
+            cl = closed_loop(M, D, K, reduced.T, wiring, avc, forces=np.c_[F.real, -F.imag])
+            x = np.linalg.solve(1j * w * np.eye(cl.A.shape[0]) - cl.A, cl.B @ np.array([1.0, -1j]) * w * w)
+            eta = x[:reduced.size]
+        out[k] = reduced.T @ eta
+    return out
+
+
+@dataclass
+class ReductionReport:
+    """How far the reduced rotor is from the full one over a speed range."""
+
+    n_modes: int
+    size: int
+    critical_speeds_full_rpm: list
+    critical_speeds_reduced_rpm: list
+    max_amplitude_error: float      # relative to the full model's peak, at the probes
+    max_critical_speed_error: float
+
+    def to_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+def compare_reduced(rig, speeds_rpm, n_modes: int = 20, count: int = 6) -> ReductionReport:
+    """Critical speeds and imbalance response of the reduced vs the full rotor (no actuators)."""
+    from scipy.optimize import brentq
+
+    from .campbell import campbell
+    from .sweep import sweep as full_sweep
+
+    system = prepare(rig)
+    red = reduce_rotor(system, n_modes=n_modes, ref_speed_rpm=float(np.mean(speeds_rpm)))
+    speeds = np.asarray(speeds_rpm, float)
+    full_crit = campbell(system, np.linspace(speeds[0], speeds[-1], 41), count=count).critical_speeds_rpm
+    red_crit = []
+    for c in full_crit:
+        def g(s, c=c):
+            lam = reduced_modes(red, s, 2 * count)
+            f = lam.imag / (2 * np.pi)
+            return f[np.argmin(np.abs(f - c / 60))] - s / 60
+        lo, hi = 0.97 * c, 1.03 * c
+        red_crit.append(float(brentq(g, lo, hi)) if g(lo) * g(hi) < 0 else float("nan"))
+    xd, yd = system.model.translational_dofs()
+    full = full_sweep(system, speeds)
+    q = system.expand(reduced_sweep(red, system, speeds).T)
+    ref = np.concatenate([np.abs(full.node_x), np.abs(full.node_y)], axis=1)
+    got = np.concatenate([np.abs(q[xd].T), np.abs(q[yd].T)], axis=1)
+    amp_err = float(np.max(np.abs(got - ref)) / np.max(ref)) if np.max(ref) > 0 else 0.0
+    crit_err = float(np.nanmax(np.abs(np.array(red_crit) / np.array(full_crit) - 1))) if full_crit else 0.0
+    return ReductionReport(n_modes=red.n_modes, size=red.size, critical_speeds_full_rpm=list(full_crit),
+                           critical_speeds_reduced_rpm=red_crit, max_amplitude_error=amp_err,
+                           max_critical_speed_error=crit_err)

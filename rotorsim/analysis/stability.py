@@ -85,12 +85,17 @@ class StabilityResult:
         return plot_stability(self)
 
 
-def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = None) -> StabilityResult:
+def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = None,
+              max_frequency_hz: float | None = None) -> StabilityResult:
     """Least-damped closed-loop mode at each speed, and the unstable speed ranges.
 
     The full model is used up to ``FULL_LIMIT`` free DOFs, else (or when
     ``n_modes`` is given) the reduced rotor of :mod:`rotorsim.analysis.reduction`.
     A pole counts as unstable when its real part exceeds 1e-9 of its magnitude.
+    ``max_frequency_hz`` limits the least-damped search to poles up to that
+    frequency (the shaft carries no structural damping, so its high modes are
+    undamped and would otherwise always be "least damped"); instability is
+    always judged on every pole.  Damping ratios within 1e-9 of zero read as 0.
     """
     system = prepare(rig)
     wiring = wire(system)
@@ -101,14 +106,16 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
         reduced = reduce_rotor(system, n_modes=n_modes or 30, wiring=wiring)
     speeds = np.asarray(speeds_rpm, float)
     f, z, mr = (np.zeros(speeds.size) for _ in range(3))
+    unstable = []
     for k, s in enumerate(speeds):
         lam = closed_loop_poles(system, wiring, s, avc, reduced)
         zeta = -lam.real / np.maximum(np.abs(lam), 1e-300)
-        j = int(np.argmin(zeta))
+        zeta[np.abs(zeta) < 1e-9] = 0.0
+        unstable.append(bool(np.any(zeta < 0.0)))
+        band = np.ones(lam.size, bool) if max_frequency_hz is None else \
+            np.abs(lam.imag) <= 2 * np.pi * max_frequency_hz
+        j = int(np.flatnonzero(band)[np.argmin(zeta[band])]) if np.any(band) else int(np.argmin(zeta))
         f[k], z[k], mr[k] = abs(lam[j].imag) / (2 * np.pi), zeta[j], np.max(lam.real)
-        mr[k] = np.max(lam.real)
-    tol = 1e-9
-    unstable = [bool(np.max(r) > 0 and zz < -tol) for r, zz in zip(mr, z)]
     return StabilityResult(speed_rpm=speeds, frequency_hz=f, damping_ratio=z, max_real_part=mr,
                            unstable_ranges=_ranges(speeds, unstable), avc=avc,
                            model="full" if reduced is None else f"reduced ({reduced.size} coordinates)",

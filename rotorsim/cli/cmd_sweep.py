@@ -12,6 +12,9 @@ def add_parser(sub) -> None:
     add_range_options(p)
     p.add_argument("--at", type=finite_float, action="append", default=[], metavar="X",
                    help="also report x and y response at shaft position X (m); repeatable")
+    p.add_argument("--avc", choices=("on", "off"), default=None,
+                   help="close the control loops (default: on when the rig has a controller); "
+                        "off: actuators attached, zero command")
     add_output_options(p)
     p.set_defaults(func=run)
 
@@ -27,4 +30,5 @@ def run(args) -> int:
         bad.append(Problem("imbalance", None, "at least one imbalance for a sweep", rig.source))
     if bad:
         raise InputError(bad)
-    return emit_result(sweep(rig, speeds, at=args.at), args, "sweep")
+    avc = None if args.avc is None else args.avc == "on"
+    return emit_result(sweep(rig, speeds, at=args.at, avc=avc), args, "sweep")

@@ -47,8 +47,8 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
     """
     r = M.shape[0]
     row = (lambda d: np.eye(r)[d]) if T is None else (lambda d: T[d])
-    acts = [p.model.state_space() for p in wiring.actuators]
-    paths = [lp.path.state_space() for lp in wiring.loops]
+    acts = [p.realization for p in wiring.actuators]
+    paths = [lp.realization for lp in wiring.loops]
     na = [a.n_states for a in acts]
     nl = [p.n_states for p in paths]
     N = 2 * r + sum(na) + sum(nl)
@@ -80,14 +80,18 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
         A[xs, xs] += S.A
         A += np.outer(np.r_[np.zeros(a0[i]), S.B[:, 0], np.zeros(N - a0[i + 1])], U[i])
         A[xs, q] += np.outer(S.B[:, 1], b)
-    cho = sla.cho_factor(M)
-    A[v, :] += sla.cho_solve(cho, force_rows)
-    A[v, q] -= sla.cho_solve(cho, K)
-    A[v, v] -= sla.cho_solve(cho, D)
+    if np.array_equal(M, np.eye(r)):   # an M-orthonormal reduced basis
+        solve = lambda X: X  # noqa: E731
+    else:
+        cho = sla.cho_factor(M)
+        solve = lambda X: sla.cho_solve(cho, X)  # noqa: E731
+    A[v, :] += solve(force_rows)
+    A[v, q] -= solve(K)
+    A[v, v] -= solve(D)
     B = np.zeros((N, 0))
     if forces is not None:
         f = np.asarray(forces, float)
         f = f if T is None else T.T @ f
         B = np.zeros((N, f.shape[1]))
-        B[v] = sla.cho_solve(cho, f)
+        B[v] = solve(f)
     return ClosedLoop(A=A, B=B, n_coords=r, command_rows=U)

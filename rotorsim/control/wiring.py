@@ -22,6 +22,7 @@ class ActuatorPort:
     model: object        # an actuators.Actuator
     dof: int             # free-DOF index
     sign: float
+    realization: object = None   # model.state_space(), computed once when wired
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,7 @@ class Loop:
     dof: int             # the sensor's free DOF
     sign: float
     path: LoopPath       # motion -> command contribution (before the minus sign)
+    realization: object = None   # path.state_space(), computed once when wired
 
 
 @dataclass(frozen=True)
@@ -88,7 +90,7 @@ def wire(system) -> Wiring:
             problems.append(Problem(f"actuators[{i}]", a.type, "a loaded actuator model", rig.source))
             continue
         dof, sign = free_dof(a.station, a.direction, f"actuators[{i}].x")
-        ports.append(ActuatorPort(a.name, a.model, dof, sign))
+        ports.append(ActuatorPort(a.name, a.model, dof, sign, a.model.state_space()))
     loops = []
     limit = None
     if rig.controller is not None:
@@ -104,7 +106,7 @@ def wire(system) -> Wiring:
             except ValueError as err:
                 problems.append(Problem(f"controller.loops[{k}]", lp.sensor, str(err), rig.source))
                 continue
-            loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path))
+            loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path, path.state_space()))
     if problems:
         raise InputError(problems)
     return Wiring(tuple(ports), tuple(loops), None if limit is None else float(limit))

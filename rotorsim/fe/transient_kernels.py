@@ -29,7 +29,11 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
     n_steps = omega.shape[0] - 1
     N = x.shape[0]
     p = C_out.shape[0]
+    m = GB.shape[1]
     z = np.empty(N)
+    x = x.copy()
+    x_prev = x_prev.copy()
+    x_new = np.empty(N)
     for j in range(p):
         acc = 0.0
         for i in range(N):
@@ -40,9 +44,17 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
         d1 = omega[k + 1] - omega_f
         for i in range(N):
             z[i] = d0 * x[i] + d1 * (2.0 * x[i] - x_prev[i])
-        x_new = Phi @ x + GE @ z + GB @ (u[k] + u[k + 1])
-        x_prev = x
-        x = x_new
+        # preallocated loops: no temporary arrays per step
+        for i in range(N):
+            acc = 0.0
+            for j in range(N):
+                acc += Phi[i, j] * x[j] + GE[i, j] * z[j]
+            for j in range(m):
+                acc += GB[i, j] * (u[k, j] + u[k + 1, j])
+            x_new[i] = acc
+        for i in range(N):
+            x_prev[i] = x[i]
+            x[i] = x_new[i]
         for j in range(p):
             acc = 0.0
             for i in range(N):

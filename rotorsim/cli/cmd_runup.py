@@ -1,0 +1,52 @@
+"""``rotorsim runup RIG --from-rpm A --to-rpm B --duration-s T --avc on|off``."""
+from __future__ import annotations
+
+from ..errors import InputError, Problem
+from .common import add_output_options, emit_result, finite_float, positive_int
+from .progress import ProgressBar
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("runup", help="run-up transient of the reduced closed loop (linear speed ramp)")
+    p.add_argument("rig", help="rig file (YAML)")
+    p.add_argument("--from-rpm", type=finite_float, default=None)
+    p.add_argument("--to-rpm", type=finite_float, default=None)
+    p.add_argument("--duration-s", type=finite_float, default=None)
+    p.add_argument("--avc", choices=("on", "off"), default=None, help="loops closed (default on with a controller)")
+    p.add_argument("--modes", type=positive_int, default=20, help="rotor modes kept (default 20)")
+    p.add_argument("--at", type=finite_float, action="append", default=[], metavar="X",
+                   help="also report x and y at shaft position X (m)")
+    add_output_options(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from .. import load_rig, runup
+
+    rig = load_rig(args.rig)
+    d = rig.analysis.get("runup", {})
+    start = args.from_rpm if args.from_rpm is not None else d.get("start_rpm")
+    stop = args.to_rpm if args.to_rpm is not None else d.get("stop_rpm")
+    dur = args.duration_s if args.duration_s is not None else d.get("duration_s")
+    problems = []
+    for key, val in (("--from-rpm", start), ("--to-rpm", stop), ("--duration-s", dur)):
+        if val is None:
+            problems.append(Problem(key, None, "a value (or the rig's analysis.runup block)", "command line"))
+    if dur is not None and dur <= 0:
+        problems.append(Problem("--duration-s", dur, "a duration > 0", "command line"))
+    if start is not None and start < 0:
+        problems.append(Problem("--from-rpm", start, "a speed >= 0", "command line"))
+    if stop is not None and stop < 0:
+        problems.append(Problem("--to-rpm", stop, "a speed >= 0", "command line"))
+    if not rig.imbalance:
+        problems.append(Problem("imbalance", None, "at least one imbalance for a run-up", rig.source))
+    if problems:
+        raise InputError(problems)
+    avc = None if args.avc is None else args.avc == "on"
+    bar = ProgressBar("run-up")
+    try:
+        result = runup(rig, float(start), float(stop), float(dur), avc=avc, n_modes=args.modes, at=args.at,
+                       progress=bar)
+    finally:
+        bar.close()
+    return emit_result(result, args, "runup")

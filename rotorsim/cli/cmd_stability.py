@@ -1,0 +1,24 @@
+"""``rotorsim stability RIG``: least-damped closed-loop mode per speed, unstable ranges."""
+from __future__ import annotations
+
+from .common import add_output_options, emit_result, positive_int
+from .speeds import add_range_options, speed_range
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("stability", help="closed-loop eigenvalues over speed; names unstable speed ranges")
+    p.add_argument("rig", help="rig file (YAML)")
+    add_range_options(p)
+    p.add_argument("--avc", choices=("on", "off"), default=None, help="loops closed (default on with a controller)")
+    p.add_argument("--modes", type=positive_int, default=None, help="use a reduced rotor with this many modes")
+    add_output_options(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from .. import load_rig, stability
+
+    rig = load_rig(args.rig)
+    speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"))
+    avc = None if args.avc is None else args.avc == "on"
+    return emit_result(stability(rig, speeds, avc=avc, n_modes=args.modes), args, "stability")

@@ -1,0 +1,72 @@
+"""Run-up transient: integrator twin, accuracy against the steady state, transient passage."""
+import numpy as np
+import pytest
+
+import rotorsim
+from rotorsim.fe.transient_kernels import trapezoid_block, trapezoid_block_numpy
+
+from avc_helpers import avc_rig
+
+
+def test_trapezoid_kernel_matches_numpy_twin():
+    rng = np.random.default_rng(4)
+    N, n, m, p = 9, 200, 2, 3
+    A = rng.normal(size=(N, N)) - 4 * np.eye(N)
+    h = 1e-3
+    L = np.eye(N) - 0.5 * h * A
+    Phi = np.linalg.solve(L, np.eye(N) + 0.5 * h * A)
+    Gam = np.linalg.solve(L, 0.5 * h * np.eye(N))
+    GB = Gam @ rng.normal(size=(N, m))
+    GE = Gam @ rng.normal(size=(N, N)) * 1e-2
+    omega = np.linspace(10, 12, n + 1)
+    u = rng.normal(size=(n + 1, m))
+    C = rng.normal(size=(p, N))
+    x0, xp = rng.normal(size=N), rng.normal(size=N)
+    y1, y2 = np.zeros((n + 1, p)), np.zeros((n + 1, p))
+    a = trapezoid_block(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y1)
+    b = trapezoid_block_numpy(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y2)
+    assert np.allclose(y1, y2, rtol=1e-12, atol=1e-12)
+    assert np.allclose(a[0], b[0]) and np.allclose(a[1], b[1])
+
+
+@pytest.fixture(scope="module")
+def steady():
+    rig = avc_rig()
+    speeds = np.linspace(100, 8000, 400)
+    res = rotorsim.sweep(rig, speeds, avc=True)
+    amp = np.abs(res.station("px"))
+    return rig, speeds[np.argmax(amp)], amp.max()
+
+
+def test_constant_speed_settles_on_the_steady_state(steady):
+    """At constant speed the integrated response converges to the exact sweep amplitude.
+
+    Trapezoidal steps with 64 per revolution shift the phase by ~(w h)^2/12 = 8e-4
+    per cycle; the amplitude error measured here is the integrator's accuracy.
+    """
+    rig, _, _ = steady
+    speed = 2000.0
+    run = rotorsim.runup(rig, speed, speed, 4.0, avc=True, speed_rpm=lambda t: speed)
+    exact = abs(rotorsim.sweep(rig, [speed], avc=True).station("px")[0])
+    settled = run.envelope_m[0][-20:]
+    assert np.allclose(settled, exact, rtol=5e-3)
+
+
+def test_slow_runup_matches_steady_state_away_from_critical(steady):
+    rig, crit, peak = steady
+    run = rotorsim.runup(rig, 0.0, 8000.0, 40.0, avc=True)
+    ss = np.abs(rotorsim.sweep(rig, run.speed_rpm, avc=True).station("px"))
+    away = (np.abs(run.speed_rpm - crit) > 1500) & (run.speed_rpm > 1000)
+    assert np.max(np.abs(run.envelope_m[0][away] / ss[away] - 1)) < 0.03
+
+
+def test_fast_runup_lags_and_peaks_lower(steady):
+    rig, crit, peak = steady
+    slow = rotorsim.runup(rig, 0.0, 8000.0, 40.0, avc=True)
+    fast = rotorsim.runup(rig, 0.0, 8000.0, 1.0, avc=True)
+    k_slow, k_fast = np.argmax(slow.envelope_m[0]), np.argmax(fast.envelope_m[0])
+    assert fast.envelope_m[0][k_fast] < slow.envelope_m[0][k_slow] < peak
+    assert fast.speed_rpm[k_fast] > slow.speed_rpm[k_slow] > crit - 50
+    d = fast.to_dict()
+    assert set(d) >= {"speed_rpm", "stations"}
+    assert set(d["stations"][0]) >= {"name", "direction", "envelope_m"}
