@@ -36,12 +36,13 @@ def closed_loop_response(system: RotorSystem, wiring: Wiring, speeds_rpm, avc: b
     n = system.mats.n
     out = np.zeros((speeds.size, n), complex)
     cmd = np.zeros((speeds.size, len(wiring.actuators)), complex)
+    rows, cols, all_vals = wiring.entries(1j * speeds * RPM, avc)
+    gains = wiring.command_per_motion(1j * speeds * RPM) if avc else []
     for k, s in enumerate(speeds):
         w = s * RPM
         if w == 0.0:
             continue
-        rows, cols, vals = wiring.entries(1j * w, avc)
-        Z = dynamic_stiffness(system, s) + sp.coo_matrix((vals, (rows, cols)), shape=(n, n)).tocsc()
+        Z = dynamic_stiffness(system, s) + sp.coo_matrix((all_vals[k], (rows, cols)), shape=(n, n)).tocsc()
         try:
             q = splu(Z.tocsc()).solve(w * w * F)
         except RuntimeError:  # exactly singular: an undamped resonance hit on the grid
@@ -49,9 +50,8 @@ def closed_loop_response(system: RotorSystem, wiring: Wiring, speeds_rpm, avc: b
             cmd[k] = np.nan
             continue
         out[k] = q
-        if avc:
-            for i, d, g in wiring.command_per_motion(1j * w):
-                cmd[k, i] += g * q[d]
+        for i, d, g in gains:
+            cmd[k, i] += g[k] * q[d]
     return out, cmd
 
 

@@ -86,10 +86,12 @@ def reduce_rotor(rig, n_modes: int = 20, ref_speed_rpm: float = 0.0, force_patte
         basis = np.hstack([phi, static])
     else:
         basis = phi
-    # M-orthonormal, well-conditioned: drop directions the modes already span
+    # each column to unit M-norm first (static deflections are ~1/k, tiny), then
+    # M-orthonormal, dropping directions the others already span
+    basis = basis / np.sqrt(np.einsum("ij,ij->j", basis, Ms @ basis))
     Mb = basis.T @ (Ms @ basis)
     w, V = np.linalg.eigh(Mb)
-    keep = w > 1e-12 * w.max()
+    keep = w > 1e-10 * w.max()
     Q = basis @ (V[:, keep] / np.sqrt(w[keep]))
     Kr = Q.T @ (Ks @ Q)
     _, R = sla.eigh(0.5 * (Kr + Kr.T))

@@ -138,11 +138,22 @@ def sweep(rig, speeds_rpm, at=()) -> SweepResult:
     speeds = np.asarray(speeds_rpm, float)
     probes: list[Probe] = response_probes(system, at)
     xd, yd = system.model.translational_dofs()
-    wanted = np.unique(np.concatenate([xd, yd] + [p.dofs for p in probes]))  # model numbering
+    nn = xd.size
+    # Output columns: node x, node y, then the probes' DOFs (model numbering).  The
+    # kernel writes straight into them, so node_x and node_y are views: no
+    # (n_dof x n_speeds) copy of the response (640 MB at 10000 elements).
+    extra = np.concatenate([p.dofs for p in probes]) if probes else np.zeros(0, np.int64)
+    wanted = np.concatenate([xd, yd, extra]).astype(np.int64)
     free_idx = system.reduced[wanted]
-    solved = sweep_response(system, speeds, dofs=free_idx[free_idx >= 0])
-    q = np.zeros((system.model.n_dof, speeds.size), dtype=complex)
-    q[wanted[free_idx >= 0]] = solved.T
-    readings = np.array([p.read(q) for p in probes]).reshape(len(probes), speeds.size)
-    return SweepResult(speed_rpm=speeds, node_positions=system.model.mesh.node_x, node_x=q[xd].T,
-                       node_y=q[yd].T, probes=probes, readings=readings, rig_name=system.model.rig.name)
+    held = free_idx < 0                      # DOFs held by ideal supports: zero response
+    solved = sweep_response(system, speeds, dofs=np.where(held, 0, free_idx))
+    if np.any(held):
+        solved[:, held] = 0.0
+    readings = np.zeros((len(probes), speeds.size), dtype=complex)
+    k = 2 * nn
+    for i, p in enumerate(probes):
+        readings[i] = solved[:, k:k + p.dofs.size] @ p.weights
+        k += p.dofs.size
+    return SweepResult(speed_rpm=speeds, node_positions=system.model.mesh.node_x,
+                       node_x=solved[:, :nn], node_y=solved[:, nn:2 * nn], probes=probes,
+                       readings=readings, rig_name=system.model.rig.name)

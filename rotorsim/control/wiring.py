@@ -45,30 +45,32 @@ class Wiring:
     def empty(self) -> bool:
         return not self.actuators
 
-    def entries(self, s: complex, avc: bool):
+    def entries(self, s, avc: bool):
         """(rows, cols, values) to add to the dynamic stiffness at Laplace ``s``.
 
         Passive: ``Z[a, a] -= H_m(s)``.  Active: ``Z[a_i, d_j] += s_i s_j H_c(s) L(s)``.
+        ``s`` may be an array: ``values`` is then (len(s), n_entries).
         """
-        rows, cols, vals = [], [], []
-        hc = []
+        s_arr = np.atleast_1d(np.asarray(s, complex))
+        rows, cols, vals, hc = [], [], [], []
         for port in self.actuators:
-            c, m = port.model.transfer(np.array([s]))
-            hc.append(complex(c[0]))
+            c, m = port.model.transfer(s_arr)
+            hc.append(np.asarray(c, complex))
             rows.append(port.dof)
             cols.append(port.dof)
-            vals.append(-complex(m[0]))
+            vals.append(-np.asarray(m, complex))
         if avc:
             for lp in self.loops:
                 port = self.actuators[lp.actuator]
                 rows.append(port.dof)
                 cols.append(lp.dof)
-                vals.append(port.sign * lp.sign * hc[lp.actuator] * complex(lp.path(s)))
-        return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), np.array(vals, complex)
+                vals.append(port.sign * lp.sign * hc[lp.actuator] * lp.path(s_arr))
+        v = np.array(vals, complex).reshape(len(vals), s_arr.size).T
+        return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), (v if np.ndim(s) else v[0])
 
-    def command_per_motion(self, s: complex):
-        """(n_actuators, n_dofs-sparse) map: command u_i = sum_l -L_l(s) sign_l q[d_l]."""
-        return [(lp.actuator, lp.dof, -lp.sign * complex(lp.path(s))) for lp in self.loops]
+    def command_per_motion(self, s):
+        """[(actuator, sensor DOF, gain)]: command u_i = sum gain * q[dof] at Laplace ``s``."""
+        return [(lp.actuator, lp.dof, -lp.sign * lp.path(s)) for lp in self.loops]
 
 
 def wire(system) -> Wiring:

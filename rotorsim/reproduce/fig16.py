@@ -1,0 +1,171 @@
+"""Fig. 16: imbalance response across a critical speed with and without AVC.
+
+Runs the surrogate NASA Lewis rig (rigs/nasa_lewis_avc.yaml; every assumed number
+is documented there): steady-state sweeps with the loops closed and open
+(actuators attached, zero command), run-ups through the same range, and the
+closed-loop stability over the range.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+NAME = "fig16"
+DEFAULT_RIG = Path(__file__).resolve().parents[2] / "rigs" / "nasa_lewis_avc.yaml"
+MIL = 25.4e-6
+
+
+def add_arguments(parser) -> None:
+    from rotorsim.cli.common import add_output_options
+
+    parser.add_argument("--rig", default=str(DEFAULT_RIG), help="rig file (default: the surrogate NASA Lewis rig)")
+    parser.add_argument("--station", default=None, help="sensor to plot (default disk_x, else the first sensor)")
+    parser.add_argument("--no-runup", action="store_true", help="steady state only")
+    add_output_options(parser)
+
+
+class Fig16:
+    """All the numbers behind the figure; ``to_dict``, ``csv_table``, ``plot``, ``summary``."""
+
+    def __init__(self, rig, station: str | None = None, runup: bool = True):
+        import rotorsim
+        from rotorsim.analysis.reduction import compare_reduced
+
+        t0 = time.perf_counter()
+        names = [s.name for s in rig.sensors]
+        self.station = station or ("disk_x" if "disk_x" in names else names[0])
+        sw = rig.analysis.get("sweep", {"start_rpm": 0.0, "stop_rpm": 12000.0, "points": 601})
+        self.speeds = np.linspace(sw["start_rpm"], sw["stop_rpm"], int(sw["points"]))
+        self.rig_name = rig.name
+        on = rotorsim.sweep(rig, self.speeds, avc=True)
+        off = rotorsim.sweep(rig, self.speeds, avc=False)
+        self.steady_on = np.abs(on.station(self.station))
+        self.steady_off = np.abs(off.station(self.station))
+        self.commands_on = np.max(np.abs(on.commands), axis=0) if on.commands is not None else None
+        stab_speeds = np.linspace(self.speeds[0], self.speeds[-1], 25)
+        self.stability = rotorsim.stability(rig, stab_speeds, avc=True, max_frequency_hz=2000.0)
+        self.stability_off = rotorsim.stability(rig, stab_speeds, avc=False, max_frequency_hz=2000.0)
+        self.runups = {}
+        if runup:
+            ru = rig.analysis.get("runup", {"start_rpm": self.speeds[0], "stop_rpm": self.speeds[-1],
+                                            "duration_s": 10.0})
+            for avc in (True, False):
+                r = rotorsim.runup(rig, ru["start_rpm"], ru["stop_rpm"], ru["duration_s"], avc=avc)
+                k = r.names.index(self.station)
+                self.runups[avc] = (r.speed_rpm, r.envelope_m[k], r)
+        bare = _without_actuators(rig)
+        self.reduction = compare_reduced(bare, self.speeds[self.speeds > 0], n_modes=20) if bare.imbalance else None
+        self.seconds = time.perf_counter() - t0
+
+    @property
+    def critical_speed_rpm(self) -> float:
+        return float(self.speeds[np.argmax(self.steady_off)])
+
+    def to_dict(self) -> dict:
+        d = {
+            "peak_without_avc_m": float(self.steady_off.max()),
+            "peak_with_avc_m": float(self.steady_on.max()),
+            "critical_speed_rpm": self.critical_speed_rpm,
+            "closed_loop_stable": bool(self.stability.stable),
+            "min_damping_ratio": float(np.min(self.stability.damping_ratio)),
+            "station": self.station,
+            "peak_ratio": float(self.steady_on.max() / self.steady_off.max()),
+            "open_loop_stable": bool(self.stability_off.stable),
+            "unstable_ranges_rpm": [list(r) for r in self.stability.unstable_ranges],
+            "max_command_v": None if self.commands_on is None else float(np.nanmax(self.commands_on)),
+        }
+        for avc, (s, env, r) in self.runups.items():
+            key = "runup_with_avc" if avc else "runup_without_avc"
+            d[key] = {"peak_m": float(env.max()), "at_rpm": float(s[np.argmax(env)]),
+                      "time_step_s": r.time_step_s, "reduced_coordinates": r.reduced_size}
+        if self.reduction is not None:
+            d["reduction_vs_full"] = {"max_critical_speed_error": self.reduction.max_critical_speed_error,
+                                      "max_amplitude_error": self.reduction.max_amplitude_error}
+        return d
+
+    def csv_table(self):
+        header = ["speed_rpm", "steady_without_avc_m", "steady_with_avc_m"]
+        cols = [self.speeds, self.steady_off, self.steady_on]
+        for avc, label in ((False, "runup_without_avc_m"), (True, "runup_with_avc_m")):
+            if avc in self.runups:
+                s, env, _ = self.runups[avc]
+                header.append(label)
+                cols.append(np.interp(self.speeds, s, env, left=np.nan, right=np.nan))
+        return header, [[float(c[k]) for c in cols] for k in range(self.speeds.size)]
+
+    def plot(self):
+        from rotorsim.plots.base import new_figure
+
+        fig, ax = new_figure(figsize=(7.5, 5))
+        ax.plot(self.speeds, self.steady_off / MIL, "k-", lw=1.6, label="without AVC (steady state)")
+        ax.plot(self.speeds, self.steady_on / MIL, "k--", lw=1.6, label="with AVC (steady state)")
+        styles = {False: ("tab:red", "without AVC (run-up)"), True: ("tab:blue", "with AVC (run-up)")}
+        for avc, (s, env, r) in self.runups.items():
+            color, label = styles[avc]
+            ax.plot(s, env / MIL, color=color, lw=0.9, alpha=0.85,
+                    label=f"{label}, {r.speed_rpm[-1] - r.speed_rpm[0]:.0f} rpm in {r.n_steps * r.time_step_s:.0f} s")
+        ax.set_xlabel("rotor speed (rpm)")
+        ax.set_ylabel(f"amplitude at {self.station} (mil, 0-peak)")
+        ax.set_title("Fig. 16 (surrogate rig): imbalance response with and without AVC\n"
+                     f"PD control, 4 piezohydraulic actuators; critical speed {self.critical_speed_rpm:.0f} rpm",
+                     fontsize=10)
+        sec = ax.secondary_yaxis("right", functions=(lambda m: m * MIL * 1e6, lambda u: u / (MIL * 1e6)))
+        sec.set_ylabel("amplitude (um)")
+        ax.set_xlim(self.speeds[0], self.speeds[-1])
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+        fig.tight_layout()
+        return fig
+
+    def summary(self) -> str:
+        d = self.to_dict()
+        lines = [
+            f"Fig. 16 reproduction: {self.rig_name}",
+            f"  station {self.station}; steady state over {self.speeds[0]:.0f}..{self.speeds[-1]:.0f} rpm",
+            f"  critical speed (peak without AVC): {d['critical_speed_rpm']:.0f} rpm",
+            f"  peak without AVC: {d['peak_without_avc_m'] * 1e6:8.2f} um ({d['peak_without_avc_m'] / MIL:.3f} mil)",
+            f"  peak with AVC:    {d['peak_with_avc_m'] * 1e6:8.2f} um ({d['peak_with_avc_m'] / MIL:.3f} mil)"
+            f"   ratio {d['peak_ratio']:.3f}",
+            f"  closed loop stable over the range: {d['closed_loop_stable']}; least damping ratio "
+            f"(poles up to 2 kHz) {d['min_damping_ratio']:.5f}",
+            f"  open loop (actuators passive) stable: {d['open_loop_stable']}",
+        ]
+        if d["max_command_v"] is not None:
+            lines.append(f"  largest actuator command (steady state): {d['max_command_v']:.1f} V")
+        for key, label in (("runup_without_avc", "run-up without AVC"), ("runup_with_avc", "run-up with AVC")):
+            if key in d:
+                lines.append(f"  {label}: peak {d[key]['peak_m'] * 1e6:.2f} um at {d[key]['at_rpm']:.0f} rpm "
+                             f"(step {d[key]['time_step_s']:.2e} s, {d[key]['reduced_coordinates']} rotor coordinates)")
+        if "reduction_vs_full" in d:
+            r = d["reduction_vs_full"]
+            lines.append(f"  reduced rotor vs full: critical speeds within {100 * r['max_critical_speed_error']:.3f} %, "
+                         f"amplitudes within {100 * r['max_amplitude_error']:.3f} % of peak")
+        lines.append(f"  computed in {self.seconds:.1f} s")
+        return "\n".join(lines)
+
+
+def _without_actuators(rig):
+    from dataclasses import replace
+
+    return replace(rig, actuators=(), controller=None)
+
+
+def run(args) -> int:
+    import rotorsim
+    from rotorsim.cli.common import emit_result
+
+    rig = rotorsim.load_rig(args.rig)
+    if args.station is not None and args.station not in [s.name for s in rig.sensors]:
+        from rotorsim.errors import InputError, Problem
+        raise InputError([Problem("--station", args.station, "the name of one of the rig's sensors",
+                                  "command line")])
+    result = Fig16(rig, station=args.station, runup=not args.no_runup)
+    emit_result(result, args, "fig16")
+    if args.json:
+        return 0
+    return 0
