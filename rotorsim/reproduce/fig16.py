@@ -55,6 +55,7 @@ class Fig16:
                                             "duration_s": 10.0})
             for avc in (True, False):
                 r = rotorsim.runup(rig, ru["start_rpm"], ru["stop_rpm"], ru["duration_s"], avc=avc)
+                self.ramp = (ru["start_rpm"], ru["stop_rpm"], ru["duration_s"])
                 k = r.names.index(self.station)
                 self.runups[avc] = (r.speed_rpm, r.envelope_m[k], r)
         bare = _without_actuators(rig)
@@ -106,8 +107,9 @@ class Fig16:
         styles = {False: ("tab:red", "without AVC (run-up)"), True: ("tab:blue", "with AVC (run-up)")}
         for avc, (s, env, r) in self.runups.items():
             color, label = styles[avc]
+            a, b, T = self.ramp
             ax.plot(s, env / MIL, color=color, lw=0.9, alpha=0.85,
-                    label=f"{label}, {r.speed_rpm[-1] - r.speed_rpm[0]:.0f} rpm in {r.n_steps * r.time_step_s:.0f} s")
+                    label=f"{label}: {a:.0f} to {b:.0f} rpm in {T:g} s")
         ax.set_xlabel("rotor speed (rpm)")
         ax.set_ylabel(f"amplitude at {self.station} (mil, 0-peak)")
         ax.set_title("Fig. 16 (surrogate rig): imbalance response with and without AVC\n"
@@ -165,7 +167,4 @@ def run(args) -> int:
         raise InputError([Problem("--station", args.station, "the name of one of the rig's sensors",
                                   "command line")])
     result = Fig16(rig, station=args.station, runup=not args.no_runup)
-    emit_result(result, args, "fig16")
-    if args.json:
-        return 0
-    return 0
+    return emit_result(result, args, "fig16")
