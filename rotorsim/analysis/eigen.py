@@ -81,7 +81,9 @@ def _sparse_modes(M, K, D, bw, count, sigma=0.0):
     ncv = min(2 * n, max(2 * k + 1, 40))
     A = LinearOperator((2 * n, 2 * n), matvec=op, dtype=float)
     try:
-        mu, vec = eigs(A, k=k, which="LM", ncv=ncv, tol=1e-12, maxiter=20 * n)
+        # a fixed generic start vector: the same iterations (and time) on every run
+        v0 = np.random.default_rng(12345).standard_normal(2 * n)
+        mu, vec = eigs(A, k=k, which="LM", ncv=ncv, tol=1e-12, maxiter=20 * n, v0=v0)
     except ArpackNoConvergence as err:
         mu, vec = err.eigenvalues, err.eigenvectors
     return sigma + 1.0 / mu, vec[:n]

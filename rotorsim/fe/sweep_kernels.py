@@ -31,8 +31,18 @@ def band_to_rows(ab: np.ndarray, bw: int) -> np.ndarray:
 
 @njit(cache=True)
 def _solve_rows(R, kl, ku, b):
-    """Solve in place: R (n, 2kl+ku+1) row band, b (n,) overwritten by x. Returns 0 or 1+pivot."""
+    """Solve in place: R (n, 2kl+ku+1) row band, b (n,) overwritten by x. Returns 0 or 1+pivot.
+
+    ``ext[i]`` tracks the last column that row i can hold a non-zero in: i + ku
+    at first, widened only by the row interchanges that actually happen, so that
+    without pivoting the updates stop at the original band (half the work of
+    updating out to j + kl + ku every time).
+    """
     n = R.shape[0]
+    ext = np.empty(n, dtype=np.int64)
+    row = np.empty(2 * kl + ku + 2, dtype=R.dtype)   # pivot row, copied: no aliasing in the update
+    for i in range(n):
+        ext[i] = min(n - 1, i + ku)
     for j in range(n):
         last = min(n - 1, j + kl)
         p = j
@@ -46,27 +56,36 @@ def _solve_rows(R, kl, ku, b):
                 p = i
         if best == 0.0:
             return j + 1
-        cmax = min(n - 1, j + kl + ku)
         if p != j:
+            cmax = max(ext[j], ext[p])
             for c in range(j, cmax + 1):
                 dj = c - j + kl
                 dp = c - p + kl
                 t = R[j, dj]
                 R[j, dj] = R[p, dp]
                 R[p, dp] = t
+            ext[j] = cmax
+            ext[p] = cmax
             t = b[j]
             b[j] = b[p]
             b[p] = t
         inv = 1.0 / R[j, kl]
+        cmax = ext[j]
+        m = cmax - j
+        for c in range(1, m + 1):
+            row[c] = R[j, kl + c]
         for i in range(j + 1, last + 1):
             l = R[i, j - i + kl] * inv
             if l != 0.0:
-                for c in range(j + 1, cmax + 1):
-                    R[i, c - i + kl] -= l * R[j, c - j + kl]
+                o = j - i + kl
+                for c in range(1, m + 1):
+                    R[i, o + c] -= l * row[c]
                 b[i] -= l * b[j]
+                if cmax > ext[i]:
+                    ext[i] = cmax
     for j in range(n - 1, -1, -1):
         s = b[j]
-        for c in range(j + 1, min(n - 1, j + kl + ku) + 1):
+        for c in range(j + 1, ext[j] + 1):
             s -= R[j, c - j + kl] * b[c]
         b[j] = s / R[j, kl]
     return 0
