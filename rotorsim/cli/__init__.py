@@ -13,6 +13,7 @@ import os
 import pkgutil
 import sys
 import traceback
+import warnings
 
 from ..errors import InputError
 
@@ -43,8 +44,13 @@ def report_input_error(err: InputError) -> None:
         print(f"rotorsim: error: {problem.message()}", file=sys.stderr)
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"rotorsim: warning: {message}", file=sys.stderr)
+
+
 def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("MPLBACKEND", "Agg")
+    warnings.showwarning = _show_warning
     parser = build_parser()
     args = parser.parse_args(argv)  # argparse itself exits 2 on bad usage
     try:
