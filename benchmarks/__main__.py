@@ -139,6 +139,7 @@ def main(argv=None) -> int:
     budget = args.budget or (2.0 if args.quick else 20.0)
     os.makedirs(args.out, exist_ok=True)
     t_start = time.perf_counter()
+    load_start = os.getloadavg()
     results = {"generated_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                "command": "python -m benchmarks " + " ".join(argv if argv is not None else sys.argv[1:]),
                "machine": report.machine(), "sizes": sizes, "rotor": R.ROTOR,
@@ -164,13 +165,16 @@ def main(argv=None) -> int:
     if not args.no_cli:
         from .cli_timing import time_cli
         runs = 1 if args.quick else 5
-        results["cli"] = {"modes_50": time_cli(50, runs=runs),
-                          "modes_50_with_plot": time_cli(50, runs=runs, with_plot=True)}
+        results["cli"] = {"modes_50": time_cli(50, runs=runs)}
+        if not args.quick:
+            results["cli"]["modes_50_with_plot"] = time_cli(50, runs=runs, with_plot=True)
         for k, c in results["cli"].items():
             print(f"  cli {k}: " + (c.get("error") or f"median {c['median_s']:.3f} s over {c['runs']} runs"))
     results["peer"] = run_peer(results, sizes, repeats, budget, args.quick) if args.peer else None
     results["targets"] = report.targets(results)
     results["wall_s"] = time.perf_counter() - t_start
+    results["load_average"] = {"start": list(load_start), "end": list(os.getloadavg()),
+                               "note": "1, 5, 15 min load averages: the machine is shared"}
     report.write_json(results, os.path.join(args.out, "latest.json"))
     report.plot(results, os.path.join(args.out, "scaling.png"))
     print()

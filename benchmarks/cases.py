@@ -15,7 +15,7 @@ LABELS = {
     "campbell": f"Campbell, {R.CAMPBELL_SPEEDS} speeds 0..{R.CAMPBELL_MAX_RPM:g} rpm, 8 modes",
     "sweep": f"{R.SWEEP_SPEEDS}-speed unbalance sweep, rotorsim.sweep (every node's response kept)",
     "sweep_stations": f"{R.SWEEP_SPEEDS}-speed unbalance sweep, station DOFs only (sweep_response)",
-    "runup": "run-up transient (rotorsim.runup)",
+    "runup": "run-up transient, rotorsim.runup 0..10000 rpm in 10 s (its defaults: modal reduction)",
 }
 
 # Sizes above which a case is not run, and why (None: no limit).
