@@ -15,17 +15,9 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError, Problem
-from .common import add_output_options, finite_float
+from .common import add_output_options, finite_float, whole_number
 
-
-def _order(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, found {text!r}")
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, found {text!r}")
-    return value
+_order = whole_number(0)
 
 
 def add_parser(subparsers) -> None:
