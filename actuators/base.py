@@ -21,6 +21,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from rotorsim.intervals import runs_where
 from rotorsim.lti import (
     StateSpace, TransferFunction, balance, join_inputs, minreal, pole_table, realize,
 )
@@ -105,18 +106,7 @@ class Actuator:
         f = np.asarray(f_hz, dtype=float)
         _, hm = self.frequency_response(f)
         scale = np.max(np.abs(hm)) if hm.size else 0.0
-        active = hm.imag > 1e-12 * scale
-        bands, start = [], None
-        for fk, a in zip(f, active):
-            if a and start is None:
-                start = fk
-            if not a and start is not None:
-                bands.append((float(start), float(prev)))
-                start = None
-            prev = fk
-        if start is not None:
-            bands.append((float(start), float(f[-1])))
-        return bands
+        return runs_where(f, hm.imag > 1e-12 * scale)
 
     @property
     def order(self) -> int:

@@ -42,7 +42,7 @@ def _union(a, b):
 
 def build(key):
     kind, params, _ = BUILT[key]
-    return get_actuator_type(kind).from_params(params, key_path=f"actuators[0].params")
+    return get_actuator_type(kind).from_params(params, key_path="actuators[0].params")
 
 
 def test_every_builtin_type_is_covered():

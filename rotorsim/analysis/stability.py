@@ -8,6 +8,7 @@ import numpy as np
 from ..control.state_space import closed_loop
 from ..control.wiring import wire
 from ..fe.banded import band_to_sparse
+from ..intervals import runs_where
 from .eigen import system_at
 from .reduction import reduce_rotor
 from .system import prepare
@@ -23,20 +24,6 @@ def closed_loop_poles(system, wiring, speed_rpm, avc, reduced=None) -> np.ndarra
         return closed_loop(Md, Dd, Kd, None, wiring, avc).poles()
     M, D, K = reduced.matrices_at(speed_rpm)
     return closed_loop(M, D, K, reduced.T, wiring, avc).poles()
-
-
-def _ranges(speeds, flags):
-    out, start = [], None
-    for s, f in zip(speeds, flags):
-        if f and start is None:
-            start = s
-        if not f and start is not None:
-            out.append((float(start), float(prev)))
-            start = None
-        prev = s
-    if start is not None:
-        out.append((float(start), float(speeds[-1])))
-    return out
 
 
 @dataclass
@@ -117,6 +104,6 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
         j = int(np.flatnonzero(band)[np.argmin(zeta[band])]) if np.any(band) else int(np.argmin(zeta))
         f[k], z[k], mr[k] = abs(lam[j].imag) / (2 * np.pi), zeta[j], np.max(lam.real)
     return StabilityResult(speed_rpm=speeds, frequency_hz=f, damping_ratio=z, max_real_part=mr,
-                           unstable_ranges=_ranges(speeds, unstable), avc=avc,
+                           unstable_ranges=runs_where(speeds, unstable), avc=avc,
                            model="full" if reduced is None else f"reduced ({reduced.size} coordinates)",
                            rig_name=system.model.rig.name)

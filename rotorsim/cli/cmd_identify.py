@@ -8,7 +8,6 @@ leaves no files behind.
 """
 from __future__ import annotations
 
-import argparse
 import io
 import json
 import sys

@@ -7,8 +7,6 @@ closed-loop stability over the range.
 """
 from __future__ import annotations
 
-import json
-import sys
 import time
 from pathlib import Path
 
