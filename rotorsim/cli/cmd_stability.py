@@ -19,6 +19,10 @@ def run(args) -> int:
     from .. import load_rig, stability
 
     rig = load_rig(args.rig)
+    if args.points is None:
+        # one full closed-loop eigen solution per speed: a sweep's 601 points would be slow
+        block = rig.analysis.get("sweep", rig.analysis.get("campbell", {}))
+        args.points = min(int(block.get("points", 61)), 61)
     speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"))
     avc = None if args.avc is None else args.avc == "on"
     return emit_result(stability(rig, speeds, avc=avc, n_modes=args.modes), args, "stability")
