@@ -1,7 +1,7 @@
 """``rotorsim stability RIG``: least-damped closed-loop mode per speed, unstable ranges."""
 from __future__ import annotations
 
-from .common import add_output_options, emit_result, positive_int
+from .common import add_output_options, emit_result, finite_float, positive_int
 from .speeds import add_range_options, speed_range
 
 
@@ -11,6 +11,9 @@ def add_parser(sub) -> None:
     add_range_options(p)
     p.add_argument("--avc", choices=("on", "off"), default=None, help="loops closed (default on with a controller)")
     p.add_argument("--modes", type=positive_int, default=None, help="use a reduced rotor with this many modes")
+    p.add_argument("--max-frequency-hz", type=finite_float, default=None,
+                   help="least-damped search among poles up to this frequency (default: 10 times the "
+                        "top running speed, at least 1 kHz); instability is judged on every pole")
     add_output_options(p)
     p.set_defaults(func=run)
 
@@ -25,4 +28,6 @@ def run(args) -> int:
         args.points = min(int(block.get("points", 61)), 61)
     speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"))
     avc = None if args.avc is None else args.avc == "on"
-    return emit_result(stability(rig, speeds, avc=avc, n_modes=args.modes), args, "stability")
+    band = args.max_frequency_hz if args.max_frequency_hz is not None else max(1000.0, 10 * speeds[-1] / 60)
+    return emit_result(stability(rig, speeds, avc=avc, n_modes=args.modes, max_frequency_hz=band), args,
+                       "stability")
