@@ -92,3 +92,8 @@ def test_fig16_rig_runup_uses_every_actuator_state():
     res = rotorsim.runup(rig, 0.0, 12000.0, 0.2, avc=True)
     assert res.reduced_size >= 20
     assert len(res.actuator_names) == 4
+
+
+def test_a_sweep_through_an_unstable_range_warns():
+    with pytest.warns(RuntimeWarning, match="unstable"):
+        rotorsim.sweep(avc_rig(kp=-400.0), np.linspace(100, 4000, 20), avc=True)

@@ -72,6 +72,23 @@ class ClosedLoopSweepResult(SweepResult):
         return d
 
 
+def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13):
+    """A steady state exists at an unstable speed too, but nothing would reach it: say so."""
+    from .reduction import reduce_rotor
+    from .stability import FULL_LIMIT, closed_loop_poles
+
+    reduced = reduce_rotor(system, n_modes=30, wiring=wiring) if system.mats.n > FULL_LIMIT else None
+    bad = []
+    for s in np.unique(np.linspace(speeds.min(), speeds.max(), min(checks, speeds.size))):
+        lam = closed_loop_poles(system, wiring, s, avc, reduced)
+        if np.any(lam.real > 1e-9 * np.abs(lam)):
+            bad.append(s)
+    if bad:
+        warnings.warn(f"the closed loop (AVC {'on' if avc else 'off'}) is unstable at "
+                      f"{min(bad):.0f}..{max(bad):.0f} rpm of this sweep (rotorsim stability gives the "
+                      "ranges): the steady state there is not reached", RuntimeWarning, stacklevel=3)
+
+
 def sweep(rig, speeds_rpm, at=(), avc: bool | None = None) -> SweepResult:
     """Imbalance response over speed, with the rig's actuators and controller.
 
@@ -91,6 +108,7 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None) -> SweepResult:
     xd, yd = system.model.translational_dofs()
     probes = response_probes(system, at)
     readings = np.array([p.read(q) for p in probes]).reshape(len(probes), speeds.size)
+    _warn_if_unstable(system, wiring, speeds, avc)
     limit = wiring.command_limit
     if avc and limit is not None and np.nanmax(np.abs(cmd)) > limit:
         warnings.warn(f"commands reach {np.nanmax(np.abs(cmd)):.3g} V, above the command_limit "
