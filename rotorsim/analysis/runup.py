@@ -151,6 +151,9 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     counts = np.diff(np.r_[starts, n + 1])
     speed = np.add.reduceat(w, starts) / counts / RPM
     p = len(probes)
+    if avc and wiring.command_limit is not None and env[p:].size and np.max(env[p:]) > wiring.command_limit:
+        warnings.warn(f"commands reach {np.max(env[p:]):.3g} V, above the command_limit {wiring.command_limit:g} V: "
+                      "the run-up is linear and does not saturate", RuntimeWarning)
     return RunupResult(speed_rpm=speed, names=[q.name for q in probes], directions=[q.direction for q in probes],
                        envelope_m=env[:p], command_envelope_v=env[p:],
                        actuator_names=[a.name for a in wiring.actuators], time_step_s=float(h), n_steps=n,
