@@ -13,9 +13,21 @@ case, resource.ru_maxrss (see benchmarks/memory.py).
 """
 from __future__ import annotations
 
+import os
+
+# BLAS threads for rotorsim's process (and its memory/CLI subprocesses): one, unless
+# the caller set OPENBLAS_NUM_THREADS.  rotorsim's band kernels do not use BLAS
+# threads; ARPACK's small dense products do, and on this shared 2-core machine a
+# second BLAS thread competing with other processes made 12 modes of a 50-element
+# rotor take 0.3 s instead of 5 ms.  The peer worker gets the caller's environment
+# (default threads: its dense LAPACK work uses both cores).  Must precede numpy.
+CALLER_ENV = dict(os.environ)
+BLAS_THREADS_SET_HERE = "OPENBLAS_NUM_THREADS" not in os.environ
+if BLAS_THREADS_SET_HERE:
+    os.environ["OPENBLAS_NUM_THREADS"] = "1"
+
 import argparse
 import datetime
-import os
 import sys
 import time
 import warnings
@@ -75,8 +87,8 @@ def run_memory(sizes, analyses, quick):
             m = measure(analysis, n)
             out[analysis][str(n)] = m
             if "error" not in m:
-                print(f"  memory   {analysis:>14} {n:>6} el: peak RSS {m['peak_rss_bytes'] / 2**20:.0f} MiB,"
-                      f" case increase {m['case_increase_bytes'] / 2**20:.0f} MiB", flush=True)
+                print(f"  memory   {analysis:>14} {n:>6} el: traced peak {m['traced_peak_bytes'] / 2**20:.1f} MiB,"
+                      f" process peak RSS {m['peak_rss_bytes'] / 2**20:.0f} MiB", flush=True)
             else:
                 print(f"  memory   {analysis:>14} {n:>6} el: {m['error']}", flush=True)
     return out
@@ -87,7 +99,7 @@ def run_peer(results, sizes, repeats, budget, quick):
     py = peer.ensure_venv()
     check_sizes = [n for n in (10, 50) if n in sizes] or sizes[:1]
     print(f"peer check: first natural frequencies and first critical speed at {check_sizes} elements")
-    theirs = peer.run_worker(py, "check", check_sizes)
+    theirs = peer.run_worker(py, "check", check_sizes, env=CALLER_ENV)
     ours = {}
     for n in check_sizes:
         ours[str(n)] = cases.first_frequencies_hz(n)
@@ -109,7 +121,8 @@ def run_peer(results, sizes, repeats, budget, quick):
     peer_sizes = [n for n in sizes if n <= PEER_MAX_SIZE]
     analyses = [a for a in PEER_ANALYSES if a in results["rotorsim"]]
     print(f"peer timing: ROSS {info['version']} at {peer_sizes} elements (this can take many minutes)")
-    timings = peer.run_worker(py, "time", peer_sizes, analyses, repeats=repeats, budget=budget)["timings"]
+    timings = peer.run_worker(py, "time", peer_sizes, analyses, repeats=repeats, budget=budget,
+                              env=CALLER_ENV)["timings"]
     for analysis, by_size in timings.items():
         info["by_analysis"][analysis] = {}
         for n, t in by_size.items():
@@ -148,9 +161,16 @@ def main(argv=None) -> int:
                              f"timed calls within {budget:g} s (at least one); min and median of those; "
                              "a case whose warm-up call exceeds 30 s (rotorsim) or 5 s (ROSS) is "
                              "timed by that single call",
+                   "blas_threads": (f"rotorsim process: OPENBLAS_NUM_THREADS="
+                                    f"{os.environ.get('OPENBLAS_NUM_THREADS')}"
+                                    + (" (set by the harness)" if BLAS_THREADS_SET_HERE else " (caller's)")
+                                    + "; ROSS worker: the caller's environment, OPENBLAS_NUM_THREADS="
+                                    + str(CALLER_ENV.get("OPENBLAS_NUM_THREADS"))),
                    "jit": "numba kernels compiled or loaded from cache on a 10-element rotor first",
-                   "memory": "one fresh subprocess per case: peak RSS (ru_maxrss) and its increase "
-                             "during the case",
+                   "memory": "one fresh subprocess per case, after a warm-up of the same analysis on "
+                             "10 elements: peak of Python/numpy allocations during the case "
+                             "(tracemalloc; numba's and LAPACK's internal buffers not seen) and the "
+                             "process's peak RSS (ru_maxrss, interpreter and libraries included)",
                }}
     m = results["machine"]
     print(f"machine: {m['nproc']} cpu, {m.get('cpu')}, {m.get('memory_gib')} GiB; Python {m['python']}, "
@@ -177,13 +197,15 @@ def main(argv=None) -> int:
                                "note": "1, 5, 15 min load averages: the machine is shared"}
     report.write_json(results, os.path.join(args.out, "latest.json"))
     report.plot(results, os.path.join(args.out, "scaling.png"))
+    with open(os.path.join(args.out, "latest.md"), "w") as f:
+        f.write(report.markdown(results))
     print()
     print(report.table(results))
     print()
     print(report.slope_table(results))
     print()
     print(report.targets_table(results))
-    print(f"\nwrote {os.path.join(args.out, 'latest.json')} and scaling.png ({results['wall_s']:.0f} s)")
+    print(f"\nwrote {os.path.join(args.out, 'latest.json')}, latest.md and scaling.png ({results['wall_s']:.0f} s)")
     return 0
 
 

@@ -1,15 +1,19 @@
 """Peak memory of one case, measured in a fresh subprocess per case.
 
-The child imports rotorsim, warms numba up on the smallest rotor, prepares the
-case, reads its resident set peak (``resource.getrusage(RUSAGE_SELF).ru_maxrss``),
-runs the case once and reads the peak again.  Reported: the peak RSS of that
-process, and the peak's increase during the case (what the analysis itself
-needed beyond the interpreter, libraries and its inputs).
+The child imports rotorsim, runs the same analysis once on the 10-element rotor
+(numba's kernels compiled or loaded), prepares the case, then runs it once with
+``tracemalloc`` tracing.  Reported:
+
+- ``traced_peak_bytes``: the peak of memory allocated through Python during the
+  case (numpy arrays included: numpy reports its buffers to tracemalloc); not
+  seen: numba's own allocations inside kernels and LAPACK/ARPACK work space;
+- ``peak_rss_bytes``: the process's peak resident set (``ru_maxrss``), which
+  includes the interpreter, the libraries and the warm-up;
+- ``case_increase_bytes``: how much the case raised that peak (0 when it stayed
+  below the peak reached before it).
 
     python -m benchmarks.memory ANALYSIS N_ELEMENTS     (prints one JSON line)
 """
-from __future__ import annotations
-
 import json
 import os
 import resource
@@ -22,13 +26,19 @@ def _maxrss_bytes() -> int:
 
 
 def child(analysis: str, n: int) -> dict:
+    import tracemalloc
+
     from . import cases
-    cases.warm_up()
+    from . import rotors as R
+    cases.make_case(analysis, R.QUICK_SIZES[0])()
     fn = cases.make_case(analysis, n)
     before = _maxrss_bytes()
+    tracemalloc.start()
     fn()
+    traced = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
     after = _maxrss_bytes()
-    return {"peak_rss_bytes": after, "case_increase_bytes": after - before}
+    return {"traced_peak_bytes": traced, "peak_rss_bytes": after, "case_increase_bytes": after - before}
 
 
 def measure(analysis: str, n: int, timeout: float = 900.0) -> dict:

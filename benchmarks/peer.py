@@ -31,7 +31,7 @@ def ensure_venv(venv: str = VENV, log=print) -> str:
 
 
 def run_worker(py: str, phase: str, sizes, analyses=(), repeats=5, budget=20.0,
-               timeout=3600.0) -> dict:
+               timeout=3600.0, env=None) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.json")
         cmd = [py, os.path.join(HERE, "ross_worker.py"), "--phase", phase, "--sizes",
@@ -40,7 +40,7 @@ def run_worker(py: str, phase: str, sizes, analyses=(), repeats=5, budget=20.0,
             cmd += ["--analyses", *analyses]
         # the worker's stdout carries ROSS's import banners: discarded; progress is on stderr
         proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                              timeout=timeout, cwd=tempfile.gettempdir())
+                              timeout=timeout, cwd=tempfile.gettempdir(), env=env)
         for line in proc.stderr.splitlines():
             if line.startswith("ross "):
                 print("  " + line, flush=True)

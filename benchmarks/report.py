@@ -99,7 +99,7 @@ def _fmt_t(x):
 def table(results) -> str:
     """A Markdown table: one row per analysis and size."""
     peer = results.get("peer") is not None
-    head = ["analysis", "elements", "rotorsim median", "min", "runs", "peak RSS / case increase"]
+    head = ["analysis", "elements", "rotorsim median", "min", "runs", "traced peak / process RSS"]
     if peer:
         head += ["ROSS median", "runs", "ROSS / rotorsim"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -113,7 +113,7 @@ def table(results) -> str:
                 cells = [analysis, str(n), s.get("skipped", "-"), "", ""]
             m = mem.get(analysis, {}).get(str(n))
             cells.append("-" if not m else m.get("error") or
-                         f"{m['peak_rss_bytes'] / 2**20:.0f} / {m['case_increase_bytes'] / 2**20:.0f} MiB")
+                         f"{m['traced_peak_bytes'] / 2**20:.1f} / {m['peak_rss_bytes'] / 2**20:.0f} MiB")
             if peer:
                 p = results["peer"]["by_analysis"].get(analysis, {}).get(str(n))
                 if p is None:
@@ -184,3 +184,50 @@ def plot(results, path):
     fig.savefig(path + ".tmp.png", dpi=110)
     plt.close(fig)
     os.replace(path + ".tmp.png", path)
+
+
+def markdown(results) -> str:
+    """The results as Markdown: machine, tables, targets (for benchmarks/README.md)."""
+    m = results["machine"]
+    blas = m.get("blas")
+    if isinstance(blas, list):
+        blas = ", ".join(f"{b.get('internal_api')} {b.get('version')} ({b.get('architecture')}, "
+                         f"{b.get('num_threads')} threads)" for b in blas)
+    lines = [f"Run {results['generated_utc']} with `{results['command'].strip()}` "
+             f"({results['wall_s']:.0f} s wall).", "",
+             f"- machine: {m['nproc']} CPUs, {m.get('cpu')}, {m.get('memory_gib')} GiB; {m['platform']}",
+             f"- Python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, numba {m['numba']}; "
+             f"BLAS: {blas}",
+             f"- OPENBLAS_CORETYPE={m.get('OPENBLAS_CORETYPE')}, OPENBLAS_L2_SIZE={m.get('OPENBLAS_L2_SIZE')}",
+             f"- load average (1, 5, 15 min) at start {results['load_average']['start']}, at end "
+             f"{results['load_average']['end']}: the machine is shared, timings are noisy",
+             f"- BLAS threads: {results['method']['blas_threads']}",
+             f"- timing: {results['method']['timing']}; {results['method']['jit']} "
+             f"({results['jit_warmup_s']:.2f} s)",
+             f"- memory: {results['method']['memory']}", ""]
+    peer = results.get("peer")
+    if peer:
+        lines += [f"Peer: ROSS {peer['version']} (numpy {peer['numpy']}) in its own venv; its model "
+                  f"carries {peer['dofs_per_node']} DOFs per node (lateral, axial and torsional), "
+                  "rotorsim 4 (lateral only): the lateral results are compared.", ""]
+        lines += ["Check before timing (same rotor in both codes):", "",
+                  "| elements | rotorsim first 4 frequencies at speed (Hz) | ROSS (Hz) | first critical rotorsim / ROSS (rpm) | largest rel. difference |",
+                  "|---|---|---|---|---|"]
+        for n, row in peer["check"].items():
+            f = lambda v: ", ".join(f"{x:.5f}" for x in v)  # noqa: E731
+            worst = max(row["max_rel_diff_frequencies"], row.get("critical_rel_diff", 0.0))
+            lines.append(f"| {n} | {f(row['rotorsim']['at_speed'])} | {f(row['ross']['at_speed'])} | "
+                         f"{row['rotorsim']['critical_rpm']:.2f} / {row['ross']['critical_rpm']:.2f} | "
+                         f"{worst:.1e} |")
+        if peer.get("refused"):
+            lines += ["", "**" + peer["refused"] + "**"]
+        lines.append("")
+    lines += ["Analyses:", ""] + [f"- `{a}`: {e['label']}" for a, e in results["rotorsim"].items()]
+    lines += ["", table(results), "", "Fitted log-log slopes (rotorsim medians):", "", slope_table(results),
+              "", "Targets:", "", targets_table(results)]
+    cli = results.get("cli") or {}
+    for k, c in cli.items():
+        if "median_s" in c:
+            lines.append(f"\nCLI `{c['command']}` ({k}): median {c['median_s']:.3f} s, min "
+                         f"{c['min_s']:.3f} s over {c['runs']} cold processes after one that warmed the cache.")
+    return "\n".join(lines) + "\n"

@@ -7,7 +7,7 @@ so both see the same physics.  N must be even so that the disk sits on a node.
 """
 from __future__ import annotations
 
-SIZES = (10, 50, 200, 1000, 10000)
+SIZES = (10, 50, 100, 200, 1000, 10000)
 QUICK_SIZES = (10, 20)
 
 # One place for the physical data, read by both codes.

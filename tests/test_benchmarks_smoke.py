@@ -82,5 +82,6 @@ def test_quick_run_measures_memory_and_cli(quick_run):
     _, data = quick_run
     mem = data["memory"]["sweep"][str(max(data["sizes"]))]
     assert mem["peak_rss_bytes"] > 0 and mem["case_increase_bytes"] >= 0
+    assert mem["traced_peak_bytes"] > 0
     cli = data["cli"]["modes_50"]
     assert "error" not in cli and cli["runs"] == 1
