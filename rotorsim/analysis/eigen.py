@@ -36,11 +36,16 @@ class ModeSet:
 
     @property
     def damping_ratio(self) -> np.ndarray:
-        return -self.eigenvalues.real / np.abs(self.eigenvalues)
+        return _clean(-self.eigenvalues.real / np.abs(self.eigenvalues))
 
     @property
     def log_dec(self) -> np.ndarray:
-        return -2 * np.pi * self.eigenvalues.real / self.eigenvalues.imag
+        return _clean(-2 * np.pi * self.eigenvalues.real / self.eigenvalues.imag)
+
+
+def _clean(values: np.ndarray, tol: float = 1e-12) -> np.ndarray:
+    """Round-off of an undamped system (|value| ~ 1e-16) reads as exactly 0."""
+    return np.where(np.abs(values) < tol, 0.0, values)
 
 
 def system_at(mats: GlobalMatrices, speed_rpm: float):

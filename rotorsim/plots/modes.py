@@ -16,9 +16,12 @@ def plot_mode_shapes(result, max_modes: int = 8):
     for m in range(n):
         ax = axes[m // cols][m % cols]
         X, Y = result.shape_x[:, m], result.shape_y[:, m]
+        # a snapshot at the instant the largest translation peaks: rotate that entry to real
+        both = np.concatenate([X, Y])
+        turn = np.exp(-1j * np.angle(both[np.argmax(np.abs(both))]))
         rf, rb = np.abs(X + 1j * Y) / 2, np.abs(X - 1j * Y) / 2
-        ax.plot(z, X.real, "-", label="x (real)")
-        ax.plot(z, Y.imag, "--", label="y (imag)")
+        ax.plot(z, (X * turn).real, "-", label="x (snapshot)")
+        ax.plot(z, (Y * turn).real, "--", label="y (same instant)")
         ax.plot(z, rf + rb, ":", color="k", label="orbit major semi-axis")
         ax.axhline(0, color="0.7", lw=0.5)
         ax.set_title(f"mode {m + 1}: {result.frequency_hz[m]:.2f} Hz, zeta {result.damping_ratio[m]:.4f}, "

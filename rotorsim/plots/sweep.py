@@ -15,6 +15,10 @@ def plot_sweep(result):
     if result.node_x.size:
         major = np.max(result.major_semi_axis, axis=1)
         ax_a.semilogy(s, np.maximum(major, 1e-30), "k:", label="largest orbit major semi-axis")
+    peak = max([np.nanmax(np.abs(r)) for r in result.readings] + [1e-30])
+    if result.node_x.size:
+        peak = max(peak, float(np.nanmax(result.major_semi_axis)))
+    ax_a.set_ylim(peak * 1e-4, peak * 2)   # four decades: a zero-speed zero would squash the rest
     ax_a.set_ylabel("amplitude (m)")
     ax_p.set_ylabel("phase (deg)")
     ax_p.set_xlabel("speed (rpm)")
