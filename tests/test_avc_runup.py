@@ -22,11 +22,13 @@ def test_trapezoid_kernel_matches_numpy_twin():
     u = rng.normal(size=(n + 1, m))
     C = rng.normal(size=(p, N))
     x0, xp = rng.normal(size=N), rng.normal(size=N)
-    y1, y2 = np.zeros((n + 1, p)), np.zeros((n + 1, p))
-    a = trapezoid_block(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y1)
-    b = trapezoid_block_numpy(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y2)
-    assert np.allclose(y1, y2, rtol=1e-12, atol=1e-12)
-    assert np.allclose(a[0], b[0]) and np.allclose(a[1], b[1])
+    U, GBc = rng.normal(size=(2, N)), Gam @ rng.normal(size=(N, 2))
+    for limit in (-1.0, 0.5):
+        y1, y2 = np.zeros((n + 1, p)), np.zeros((n + 1, p))
+        a = trapezoid_block(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y1, U, GBc, limit)
+        b = trapezoid_block_numpy(x0, xp, Phi, GB, GE, omega, 11.0, u, C, y2, U, GBc, limit)
+        assert np.allclose(y1, y2, rtol=1e-12, atol=1e-12)
+        assert np.allclose(a[0], b[0]) and np.allclose(a[1], b[1])
 
 
 @pytest.fixture(scope="module")
@@ -70,3 +72,19 @@ def test_fast_runup_lags_and_peaks_lower(steady):
     d = fast.to_dict()
     assert set(d) >= {"speed_rpm", "stations"}
     assert set(d["stations"][0]) >= {"name", "direction", "envelope_m"}
+
+
+def test_command_limit_saturates_the_runup():
+    from avc_helpers import avc_rig_dict
+    from rotorsim.rig import rig_from_dict
+
+    free = rotorsim.runup(avc_rig(), 2000.0, 5000.0, 2.0, avc=True)
+    top = float(np.max(free.command_envelope_v))
+    data = avc_rig_dict()
+    data["controller"]["command_limit"] = 0.3 * top
+    limited = rotorsim.runup(rig_from_dict(data, source="<t>"), 2000.0, 5000.0, 2.0, avc=True)
+    off = rotorsim.runup(avc_rig(), 2000.0, 5000.0, 2.0, avc=False)
+    assert np.max(limited.command_envelope_v) <= 0.3 * top * (1 + 1e-12)
+    peak = lambda r: float(np.max(r.envelope_m[0]))  # noqa: E731
+    # less control authority: between the full loop and no loop at all
+    assert peak(free) < peak(limited) <= peak(off) * 1.001

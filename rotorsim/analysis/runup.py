@@ -5,7 +5,8 @@ f_x = a (Omega^2 cos(theta + phi) + alpha sin(theta + phi)),
 f_y = a (Omega^2 sin(theta + phi) - alpha cos(theta + phi)), alpha = dOmega/dt,
 i.e. f = Re[F (Omega^2 - i alpha) e^{i theta}] with the complex pattern F of the
 steady-state sweep.  Gyroscopic and speed-dependent bearing terms follow the
-current speed.  Integration: :mod:`rotorsim.fe.transient_kernels`.
+current speed.  A controller ``command_limit`` saturates the commands.
+Integration: :mod:`rotorsim.fe.transient_kernels`.
 """
 from __future__ import annotations
 
@@ -118,6 +119,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         C_out[j, :red.size] = p.weights[ok] @ T[free[ok]]
     C_out[len(probes):] = cl0.command_rows
     y = np.zeros((n + 1, C_out.shape[0]))
+    limit = wiring.command_limit if (avc and wiring.command_limit is not None) else -1.0
     delta = 0.005 * max(np.max(np.abs(w)), 1.0)
     bins = np.floor(w / (2 * delta)).astype(np.int64)
     cuts = np.r_[0, np.flatnonzero(np.diff(bins)) + 1, n]
@@ -137,7 +139,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         Phi = np.linalg.solve(L, I + 0.5 * h * cl.A)
         Gam = np.linalg.solve(L, 0.5 * h * I)
         x, x_prev = step(x, x_prev, Phi, Gam @ cl.B, Gam @ Ad, w[i0:i1 + 1], wf, u[i0:i1 + 1], C_out,
-                         y[i0:i1 + 1])
+                         y[i0:i1 + 1], cl.command_rows, Gam @ cl.command_inputs, limit)
         if b % check_every == 0 and np.max(np.linalg.eigvals(cl.A).real) > 0:
             unstable_at.append(wf / RPM)
         if progress is not None:
@@ -151,9 +153,8 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     counts = np.diff(np.r_[starts, n + 1])
     speed = np.add.reduceat(w, starts) / counts / RPM
     p = len(probes)
-    if avc and wiring.command_limit is not None and env[p:].size and np.max(env[p:]) > wiring.command_limit:
-        warnings.warn(f"commands reach {np.max(env[p:]):.3g} V, above the command_limit {wiring.command_limit:g} V: "
-                      "the run-up is linear and does not saturate", RuntimeWarning)
+    if limit > 0:   # the outputs hold the linear commands; the actuators saw them clipped
+        env[p:] = np.minimum(env[p:], limit)
     return RunupResult(speed_rpm=speed, names=[q.name for q in probes], directions=[q.direction for q in probes],
                        envelope_m=env[:p], command_envelope_v=env[p:],
                        actuator_names=[a.name for a in wiring.actuators], time_step_s=float(h), n_steps=n,

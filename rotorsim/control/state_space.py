@@ -25,6 +25,7 @@ class ClosedLoop:
     B: np.ndarray           # (N, k) external force inputs
     n_coords: int           # r: rotor coordinates (positions are x[:r])
     command_rows: np.ndarray  # (n_actuators, N): u = command_rows @ x
+    command_inputs: np.ndarray | None = None  # (N, n_actuators): x' += command_inputs @ du
 
     def poles(self) -> np.ndarray:
         return np.linalg.eigvals(self.A)
@@ -69,6 +70,8 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
             A[xs, q] += np.outer(P.B[:, 0], c)
             A[xs, xs] += P.A
     force_rows = np.zeros((r, N))  # T^T sum_i b_i F_i, before M^-1
+    cmd_force = np.zeros((r, len(acts)))   # the same for an extra command du_i
+    Bcmd = np.zeros((N, len(acts)))
     for i, (port, S) in enumerate(zip(wiring.actuators, acts)):
         b = port.sign * row(port.dof)
         xs = slice(a0[i], a0[i + 1])
@@ -77,6 +80,8 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
         Fi += S.D[0, 0] * U[i]
         Fi[q] += S.D[0, 1] * b
         force_rows += np.outer(b, Fi)
+        cmd_force[:, i] = b * S.D[0, 0]
+        Bcmd[xs, i] = S.B[:, 0]
         A[xs, xs] += S.A
         A += np.outer(np.r_[np.zeros(a0[i]), S.B[:, 0], np.zeros(N - a0[i + 1])], U[i])
         A[xs, q] += np.outer(S.B[:, 1], b)
@@ -86,6 +91,7 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
         cho = sla.cho_factor(M)
         solve = lambda X: sla.cho_solve(cho, X)  # noqa: E731
     A[v, :] += solve(force_rows)
+    Bcmd[v] = solve(cmd_force)
     A[v, q] -= solve(K)
     A[v, v] -= solve(D)
     B = np.zeros((N, 0))
@@ -94,4 +100,4 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
         f = f if T is None else T.T @ f
         B = np.zeros((N, f.shape[1]))
         B[v] = solve(f)
-    return ClosedLoop(A=A, B=B, n_coords=r, command_rows=U)
+    return ClosedLoop(A=A, B=B, n_coords=r, command_rows=U, command_inputs=Bcmd)

@@ -10,6 +10,9 @@ new state, which keeps the step second-order accurate:
 with Phi = (I - h/2 A_f)^-1 (I + h/2 A_f) and Gam = (I - h/2 A_f)^-1 h/2.  The
 trapezoidal rule is A-stable, so the actuators' stiff poles (3.6 and 21.6 kHz)
 do not limit the step; it is chosen to resolve the running-speed response.
+A command limit (saturation) is carried the same explicit way: with the linear
+commands ``U x`` clipped to +-limit, the difference ``du`` enters through
+``Gam B_c (du + du+)``, ``du+`` from the extrapolated state.
 The plain twin :func:`trapezoid_block_numpy` is the same recurrence in numpy.
 """
 from __future__ import annotations
@@ -19,7 +22,22 @@ from numba import njit
 
 
 @njit(cache=True)
-def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
+def _clip_gap(U, x, limit, out):
+    """out = clip(U x, -limit, limit) - U x (zero when limit <= 0: no limit)."""
+    for a in range(U.shape[0]):
+        c = 0.0
+        for i in range(x.shape[0]):
+            c += U[a, i] * x[i]
+        if limit > 0.0 and c > limit:
+            out[a] = limit - c
+        elif limit > 0.0 and c < -limit:
+            out[a] = -limit - c
+        else:
+            out[a] = 0.0
+
+
+@njit(cache=True)
+def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y, U, GBc, limit):
     """Advance ``len(omega) - 1`` steps from ``x``; write outputs ``y[k] = C_out x_k``.
 
     ``omega`` (n+1,) speeds (rad/s) at the block's time points, ``u`` (n+1, m)
@@ -30,10 +48,15 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
     N = x.shape[0]
     p = C_out.shape[0]
     m = GB.shape[1]
+    na = U.shape[0]
     z = np.empty(N)
     x = x.copy()
     x_prev = x_prev.copy()
     x_new = np.empty(N)
+    du0 = np.zeros(na)
+    du1 = np.zeros(na)
+    xe = np.empty(N)
+    _clip_gap(U, x, limit, du0)
     for j in range(p):
         acc = 0.0
         for i in range(N):
@@ -43,7 +66,9 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
         d0 = omega[k] - omega_f
         d1 = omega[k + 1] - omega_f
         for i in range(N):
-            z[i] = d0 * x[i] + d1 * (2.0 * x[i] - x_prev[i])
+            xe[i] = 2.0 * x[i] - x_prev[i]
+            z[i] = d0 * x[i] + d1 * xe[i]
+        _clip_gap(U, xe, limit, du1)
         # preallocated loops: no temporary arrays per step
         for i in range(N):
             acc = 0.0
@@ -51,10 +76,13 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
                 acc += Phi[i, j] * x[j] + GE[i, j] * z[j]
             for j in range(m):
                 acc += GB[i, j] * (u[k, j] + u[k + 1, j])
+            for j in range(na):
+                acc += GBc[i, j] * (du0[j] + du1[j])
             x_new[i] = acc
         for i in range(N):
             x_prev[i] = x[i]
             x[i] = x_new[i]
+        _clip_gap(U, x, limit, du0)
         for j in range(p):
             acc = 0.0
             for i in range(N):
@@ -63,11 +91,16 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
     return x, x_prev
 
 
-def trapezoid_block_numpy(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y):
+def trapezoid_block_numpy(x, x_prev, Phi, GB, GE, omega, omega_f, u, C_out, y, U, GBc, limit):
     """Plain twin of :func:`trapezoid_block`."""
+    def gap(v):
+        c = U @ v
+        return np.clip(c, -limit, limit) - c if limit > 0 else np.zeros_like(c)
+
     y[0] = C_out @ x
     for k in range(omega.size - 1):
-        z = (omega[k] - omega_f) * x + (omega[k + 1] - omega_f) * (2 * x - x_prev)
-        x, x_prev = Phi @ x + GE @ z + GB @ (u[k] + u[k + 1]), x
+        xe = 2 * x - x_prev
+        z = (omega[k] - omega_f) * x + (omega[k + 1] - omega_f) * xe
+        x, x_prev = Phi @ x + GE @ z + GB @ (u[k] + u[k + 1]) + GBc @ (gap(x) + gap(xe)), x
         y[k + 1] = C_out @ x
     return x, x_prev
