@@ -7,7 +7,6 @@ import numpy as np
 
 from ..fe.assembly import GlobalMatrices, assemble_global_matrices, restrict_to_free
 from ..model.model import Model, build_model
-from ..rig.types import Rig
 
 RPM = 2.0 * np.pi / 60.0
 
@@ -78,6 +77,3 @@ def prepare(rig_or_system) -> RotorSystem:
     reduced[free] = np.arange(free.size)
     return RotorSystem(model=model, mats=mats, free=free, reduced=reduced)
 
-
-def is_rig(obj) -> bool:
-    return isinstance(obj, Rig)
