@@ -9,7 +9,7 @@ Timing: each case is prepared untimed (rig validation, model and matrices for th
 analyses), called once as a warm-up (after numba's kernels were compiled or
 loaded on a 10-element rotor), then timed up to --repeats times within --budget
 seconds; min and median are reported.  Peak memory: one fresh subprocess per
-case, resource.ru_maxrss (see benchmarks/memory.py).
+case, tracemalloc peak and VmHWM (see benchmarks/memory.py).
 """
 from __future__ import annotations
 
@@ -170,7 +170,7 @@ def main(argv=None) -> int:
                    "memory": "one fresh subprocess per case, after a warm-up of the same analysis on "
                              "10 elements: peak of Python/numpy allocations during the case "
                              "(tracemalloc; numba's and LAPACK's internal buffers not seen) and the "
-                             "process's peak RSS (ru_maxrss, interpreter and libraries included)",
+                             "process's peak RSS (VmHWM, interpreter and libraries included)",
                }}
     m = results["machine"]
     print(f"machine: {m['nproc']} cpu, {m.get('cpu')}, {m.get('memory_gib')} GiB; Python {m['python']}, "

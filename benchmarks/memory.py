@@ -7,7 +7,7 @@ The child imports rotorsim, runs the same analysis once on the 10-element rotor
 - ``traced_peak_bytes``: the peak of memory allocated through Python during the
   case (numpy arrays included: numpy reports its buffers to tracemalloc); not
   seen: numba's own allocations inside kernels and LAPACK/ARPACK work space;
-- ``peak_rss_bytes``: the process's peak resident set (``ru_maxrss``), which
+- ``peak_rss_bytes``: the process's peak resident set (VmHWM), which
   includes the interpreter, the libraries and the warm-up;
 - ``case_increase_bytes``: how much the case raised that peak (0 when it stayed
   below the peak reached before it).
@@ -22,7 +22,19 @@ import sys
 
 
 def _maxrss_bytes() -> int:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024   # Linux: kB
+    """Peak RSS of this process image: /proc/self/status VmHWM (Linux).
+
+    Not ``ru_maxrss``: Linux keeps that across fork and exec, so a child of the
+    (large) harness process would report the parent's peak.
+    """
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 
 
 def child(analysis: str, n: int) -> dict:

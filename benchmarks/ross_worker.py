@@ -85,28 +85,39 @@ def skip_reason(analysis, n, ndof, timings):
     return None
 
 
+def clear_caches(rotor):
+    """ROSS memoizes run_modal and the frequency response per rotor (methodtools lru_cache):
+    cleared before every call, or repeated calls would time a cache hit."""
+    for name in ("run_modal", "_run_freq_response"):
+        method = getattr(rotor, name, None)
+        if hasattr(method, "cache_clear"):
+            method.cache_clear()
+
+
 def make_case(rs, analysis, n):
     if analysis == "assembly":
         return lambda: assemble(rs, n), None
     rotor = build_rotor(rs, n)
     if analysis == "modes":
         def run():
+            clear_caches(rotor)
             modal = rotor.run_modal(R.MODES_SPEED_RPM * RPM, num_modes=2 * R.MODES_COUNT)
             return [float(w) / (2 * math.pi) for w in modal.wd[:4]]
         return run, rotor
     if analysis == "campbell":
         speeds = [R.CAMPBELL_MAX_RPM * RPM * k / (R.CAMPBELL_SPEEDS - 1) for k in range(R.CAMPBELL_SPEEDS)]
         import numpy as np
-        return lambda: rotor.run_campbell(np.array(speeds), frequencies=8), rotor
+
+        def run():
+            clear_caches(rotor)
+            return rotor.run_campbell(np.array(speeds), frequencies=8)
+        return run, rotor
     if analysis == "sweep":
         import numpy as np
         omegas = np.linspace(0.0, R.SWEEP_MAX_RPM * RPM, R.SWEEP_SPEEDS)
 
         def run():
-            # ROSS memoizes the frequency response (lru_cache): clear it so every run computes
-            cached = getattr(type(rotor), "_run_freq_response", None)
-            if hasattr(cached, "cache_clear"):
-                cached.cache_clear()
+            clear_caches(rotor)
             return rotor.run_unbalance_response(node=n // 2, unbalance_magnitude=R.ROTOR["imbalance"],
                                                 unbalance_phase=0.0, frequency=omegas)
         return run, rotor
