@@ -70,4 +70,9 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def entry() -> None:
+    # The matrices here are small (dense eig below a few hundred states, band solves):
+    # BLAS threads buy little and, on a busy 2-core machine, cost up to 30x in contention.
+    # Must be set before numpy loads; a user's own setting wins.
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     sys.exit(main())
