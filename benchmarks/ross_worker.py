@@ -124,7 +124,23 @@ def make_case(rs, analysis, n):
     raise LookupError(f"not compared with ROSS ({analysis})")
 
 
+def warm_up(rs):
+    """Every analysis once on a 4-element rotor: ROSS's first run_modal in a process costs
+    seconds of one-time set-up, which is not what the sizes should be charged for."""
+    import numpy as np
+    rotor = build_rotor(rs, 4)
+    rotor.run_modal(100.0, num_modes=12)
+    rotor.run_campbell(np.array([0.0, 100.0]), frequencies=4)
+    rotor.run_unbalance_response(node=2, unbalance_magnitude=1e-4, unbalance_phase=0.0,
+                                 frequency=np.linspace(0.0, 100.0, 5))
+
+
 def timed(rs, sizes, analyses, repeats, budget):
+    import time
+    t0 = time.perf_counter()
+    warm_up(rs)
+    print(f"ross warm-up (4 elements, every analysis): {time.perf_counter() - t0:.2f} s",
+          file=sys.stderr, flush=True)
     timings = {}
     for analysis in analyses:
         timings[analysis] = {}
