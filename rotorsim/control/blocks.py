@@ -52,7 +52,36 @@ def controller_transfer(spec: ControllerSpec) -> TransferFunction:
         return tf([kp, kp * tau + kd], [1.0, tau])
     if spec.type == "transfer_function":
         return tf(p["num"], p["den"])
+    if spec.type == "state_space":
+        return state_space_transfer(p["A"], p["B"], p["C"], p["D"])
     raise ValueError(f"unknown controller type {spec.type!r}")  # the loader refuses these first
+
+
+def state_space_transfer(a, b, c, d) -> TransferFunction:
+    """``C (sI - A)^-1 B + D`` of a single-input single-output system, as a transfer function.
+
+    By the matrix determinant lemma, ``det(sI - A + B C) = det(sI - A) (1 + C (sI - A)^-1 B)``,
+    so the numerator is ``det(sI - A + BC) - det(sI - A) + D det(sI - A)``.  The
+    characteristic polynomials are taken of ``A / w0`` (``w0`` the largest eigenvalue
+    modulus) so that controllers with kHz poles do not expand into coefficients
+    spanning 1e-20..1; the powers of ``w0`` go back in afterwards.
+
+    Examples
+    --------
+    >>> h = state_space_transfer([[-100.0]], [[1.0]], [[100.0]], [[0.0]])   # 100 / (s + 100)
+    >>> [round(float(abs(h(w * 1j))), 4) for w in (0.0, 100.0)]
+    [1.0, 0.7071]
+    """
+    a = np.atleast_2d(np.asarray(a, float))
+    b = np.asarray(b, float).reshape(-1, 1)
+    c = np.asarray(c, float).reshape(1, -1)
+    d = float(np.asarray(d, float).reshape(-1)[0])
+    w0 = float(np.max(np.abs(np.linalg.eigvals(a)))) if a.size else 1.0
+    w0 = w0 if w0 > 0.0 else 1.0
+    den = np.poly(a / w0)                                   # descending, monic in s / w0
+    num = np.poly((a - b @ c) / w0) - den + d * den
+    scale = w0 ** -np.arange(den.size)                      # ascending: sigma^k = s^k / w0^k
+    return tf(num[::-1] * scale, den[::-1] * scale)
 
 
 @dataclass(frozen=True)

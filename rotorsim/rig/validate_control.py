@@ -9,10 +9,11 @@ from .validate import Checker, as_list, item, join
 
 SENSOR_KEYS = ("name", "x", "on", "direction", "gain", "bandwidth_hz")
 ACTUATOR_KEYS = ("name", "type", "x", "on", "direction", "params")
-CONTROLLER_TYPES = ("pd", "transfer_function")
+CONTROLLER_TYPES = ("pd", "transfer_function", "state_space")
 CONTROLLER_KEYS = {
     "pd": ("type", "kp", "kd", "derivative_filter_hz", "command_limit", "loops"),
     "transfer_function": ("type", "num", "den", "command_limit", "loops"),
+    "state_space": ("type", "A", "B", "C", "D", "command_limit", "loops"),
 }
 LOOP_KEYS = ("sensor", "actuator", "gain")
 SPAN_KEYS = ("start_rpm", "stop_rpm", "points")
@@ -214,11 +215,60 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
         params["num"], params["den"] = num, den
         if "command_limit" in entry:
             params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
+    elif kind == "state_space":
+        ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
+        params.update(_state_space(ck, entry))
+        if "command_limit" in entry:
+            params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
     ok = ok and None not in params.values()
     loops = _loops(ck, entry, sensors, actuators)
     if not ok or loops is None:
         return None
     return ControllerSpec(type=kind, params=params, loops=loops)
+
+
+def _matrix(ck: Checker, entry: dict, key: str, rows, cols, required=True):
+    """A numeric matrix (list of rows) of shape ``rows x cols`` (``None`` = any).
+
+    A single row or column may also be written as a flat list, and a 1 x 1
+    matrix as a number.  Returns a tuple of row tuples, or ``None`` after
+    recording a problem.
+    """
+    where = join("controller", key)
+    value = entry.get(key, MISSING)
+    if value is MISSING and not required:
+        return ((0.0,) * cols,) * rows if rows and cols else None
+    shape = f"{rows if rows is not None else 'n'} x {cols if cols is not None else 'n'}"
+    expected = f"a {shape} matrix of numbers, as a list of rows"
+    if isinstance(value, (list, tuple)) and value and not isinstance(value[0], (list, tuple)):
+        value = [list(value)] if rows == 1 else [[v] for v in value]
+    elif not isinstance(value, (list, tuple, dict)) and value is not MISSING and rows in (1, None) \
+            and cols in (1, None):
+        number = ck.value_number(value, where)
+        return None if number is None else ((number,),)
+    if (not isinstance(value, list) or not value
+            or not all(isinstance(r, (list, tuple)) and r for r in value)
+            or len({len(r) for r in value}) != 1
+            or (rows is not None and len(value) != rows)
+            or (cols is not None and len(value[0]) != cols)):
+        ck.add(where, entry.get(key, MISSING), expected)
+        return None
+    out = [[ck.value_number(v, f"{where}[{i}][{j}]") for j, v in enumerate(r)]
+           for i, r in enumerate(value)]
+    return None if any(None in r for r in out) else tuple(tuple(r) for r in out)
+
+
+def _state_space(ck: Checker, entry: dict) -> dict:
+    """``A`` (n x n), ``B`` (n x 1), ``C`` (1 x n), ``D`` (1 x 1, default 0) of a SISO controller."""
+    a = _matrix(ck, entry, "A", None, None)
+    if a is not None and len(a) != len(a[0]):
+        ck.add("controller.A", entry["A"], f"a square matrix (it is {len(a)} x {len(a[0])})")
+        a = None
+    n = len(a) if a is not None else None
+    b = _matrix(ck, entry, "B", n, 1) if n is not None else None
+    c = _matrix(ck, entry, "C", 1, n) if n is not None else None
+    d = _matrix(ck, entry, "D", 1, 1, required=False)
+    return {"A": a, "B": b, "C": c, "D": d}
 
 
 def _loops(ck: Checker, entry: dict, sensors: set, actuators: set):
