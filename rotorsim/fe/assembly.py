@@ -6,7 +6,8 @@ Equation of motion, spin speed Omega (rad/s):
 
 Shaft elements are computed together and scattered by the numba kernels in
 :mod:`rotorsim.fe.shaft_kernels`; disks, housings and bearings are few and are
-placed with vectorized numpy.  Bearing and housing coefficients that depend on
+placed with vectorized numpy.  Shaft damping, where a section gives it, is
+``alpha M_e + beta K_e`` per element (stationary frame).  Bearing and housing coefficients that depend on
 speed are kept apart as (row, col, sign, coefficient) entries and added per
 speed.
 """
@@ -131,6 +132,9 @@ def assemble_global_matrices(model: Model) -> GlobalMatrices:
         scatter_banded(K, bw, dofs, Ke)
         scatter_banded(M, bw, dofs, Me)
         scatter_banded(G, bw, dofs, Ge)
+        if np.any(mesh.damping_alpha) or np.any(mesh.damping_beta):
+            Ce = (mesh.damping_alpha[:, None, None] * Me + mesh.damping_beta[:, None, None] * Ke)
+            scatter_banded(C, bw, dofs, Ce)
     disks = model.rig.disks
     if disks:
         d0 = model.node_dof[[mesh.node_at(d.x) for d in disks]]

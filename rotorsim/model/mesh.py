@@ -25,6 +25,8 @@ class Mesh:
     G: np.ndarray
     rho: np.ndarray
     kappa: np.ndarray
+    damping_alpha: np.ndarray   # 1/s, shaft C_e = alpha M_e + beta K_e
+    damping_beta: np.ndarray    # s
 
     @property
     def n_nodes(self) -> int:
@@ -66,7 +68,8 @@ def build_mesh(rig: Rig, extra_positions=()) -> Mesh:
         kappa = sec.shear_coefficient
         if kappa is None:
             kappa = float(cowper_shear_coefficient(sec.od, sec.id, mat.nu))
-        props.extend([(sec.od, sec.id, mat.E, mat.G, mat.rho, kappa)] * sec.elements)
+        props.extend([(sec.od, sec.id, mat.E, mat.G, mat.rho, kappa,
+                       sec.damping_alpha, sec.damping_beta)] * sec.elements)
     bounds = np.asarray(bounds)
     tol = _merge_tolerance(bounds[-1])
     # which element each original element boundary belongs to is kept through `owner`
@@ -79,4 +82,4 @@ def build_mesh(rig: Rig, extra_positions=()) -> Mesh:
     owner = np.searchsorted(bounds, mid) - 1
     p = np.asarray(props, float)[owner]
     return Mesh(node_x=nodes, length=np.diff(nodes), od=p[:, 0], id=p[:, 1], E=p[:, 2],
-                G=p[:, 3], rho=p[:, 4], kappa=p[:, 5])
+                G=p[:, 3], rho=p[:, 4], kappa=p[:, 5], damping_alpha=p[:, 6], damping_beta=p[:, 7])

@@ -38,6 +38,9 @@ class Section:
     material: Material
     elements: int = 1
     shear_coefficient: float | None = None
+    # stationary proportional damping of the shaft: C_e = alpha M_e + beta K_e
+    damping_alpha: float = 0.0     # 1/s
+    damping_beta: float = 0.0      # s
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,8 @@ from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, I
 from .validate import Checker, as_list, item, join, parse_number
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
-SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient")
+SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient", "damping")
+DAMPING_KEYS = ("alpha", "beta")
 DISK_MASS_KEYS = ("mass", "Ip", "Id")
 DISK_GEOMETRY_KEYS = ("od", "id", "width", "material")
 DISK_KEYS = ("name", "x") + DISK_MASS_KEYS + DISK_GEOMETRY_KEYS
@@ -122,11 +123,26 @@ def check_shaft(ck: Checker, data: dict, materials, declared):
         mat = _material_ref(ck, sec, path, materials, declared)
         n = ck.integer(sec, "elements", path, default=1, ge=1)
         kappa = ck.number(sec, "shear_coefficient", path, default=None, gt=0.0)
+        alpha, beta = _section_damping(ck, sec, path)
         length = None if (ln is None or length is None) else length + ln
-        if None not in (ln, od, inner, mat, n):
+        if None not in (ln, od, inner, mat, n, alpha, beta):
             out.append(Section(length=ln, od=od, id=inner, material=mat, elements=n,
-                               shear_coefficient=kappa))
+                               shear_coefficient=kappa, damping_alpha=alpha, damping_beta=beta))
     return tuple(out), length
+
+
+def _section_damping(ck: Checker, sec: dict, path: str):
+    """``damping: {alpha, beta}`` (both >= 0, default 0): C_e = alpha M_e + beta K_e."""
+    if "damping" not in sec:
+        return 0.0, 0.0
+    where = join(path, "damping")
+    block = ck.mapping(sec["damping"], where,
+                       "a mapping {alpha: 1/s, beta: s} (C = alpha M + beta K of the shaft)")
+    if block is None:
+        return None, None
+    ck.keys(block, where, DAMPING_KEYS)
+    return (ck.number(block, "alpha", where, default=0.0, ge=0.0),
+            ck.number(block, "beta", where, default=0.0, ge=0.0))
 
 
 def disk_from_geometry(material: Material, od: float, inner: float, width: float):
