@@ -94,6 +94,20 @@ def _sparse_modes(M, K, D, bw, count, sigma=0.0):
     return sigma + 1.0 / mu, vec[:n]
 
 
+def lowest_oscillatory(lam: np.ndarray, count: int) -> np.ndarray:
+    """Indices of the ``count`` oscillatory eigenvalues (Im > 0) of least ``|lambda|``,
+    in ascending damped frequency.
+
+    "Lowest" by natural frequency ``|lambda|`` is the order in which shift-invert
+    finds them: a heavily damped high mode (stiffness-proportional or internal
+    damping leaves high modes nearly critically damped, with a small imaginary
+    part) does not push a lightly damped low mode out of the set.
+    """
+    osc = np.flatnonzero(lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0))
+    lowest = osc[np.argsort(np.abs(lam[osc]), kind="stable")[:count]]
+    return lowest[np.argsort(lam[lowest].imag, kind="stable")]
+
+
 def _normalize(shapes, trans):
     """Scale each shape so its largest translation is 1 (real, positive)."""
     idx = np.argmax(np.abs(shapes[trans]), axis=0)
@@ -153,7 +167,7 @@ def _split_degenerate(lam, shapes, xdofs, ydofs, rtol=1e-6):
 
 def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydofs,
                  method: str = "auto") -> ModeSet:
-    """The ``count`` lowest oscillatory modes at ``speed_rpm``.
+    """The ``count`` lowest oscillatory modes at ``speed_rpm`` (:func:`lowest_oscillatory`).
 
     ``xdofs``/``ydofs`` index the translational DOFs (in ``mats``' numbering) used
     to normalize shapes and to split degenerate pairs.
@@ -165,10 +179,8 @@ def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydof
         lam, vec = _dense_modes(M, K, D, mats.bw)
     else:
         lam, vec = _sparse_modes(M, K, D, mats.bw, count)
-    osc = lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)
-    lam, vec = lam[osc], vec[:, osc]
-    order = np.argsort(lam.imag)
-    lam, vec = lam[order][:count], vec[:, order][:, :count]
+    order = lowest_oscillatory(lam, count)
+    lam, vec = lam[order], vec[:, order]
     trans = np.concatenate([xdofs, ydofs])
     vec = _normalize(vec, trans)
     vec = _split_degenerate(lam, vec, xdofs, ydofs)

@@ -17,6 +17,7 @@ import scipy.linalg as sla
 from scipy.sparse.linalg import eigsh, splu
 
 from ..fe.banded import band_to_sparse
+from .eigen import lowest_oscillatory
 from .system import RPM, RotorSystem, prepare
 
 
@@ -26,6 +27,7 @@ class ReducedRotor:
     K0: np.ndarray                # speed-independent stiffness, (r, r)
     C0: np.ndarray
     G: np.ndarray
+    Kc: np.ndarray                # circulatory stiffness per unit spin speed (rad/s)
     k_parts: list                 # [(Coefficient, (r, r) matrix)]
     c_parts: list
     n_modes: int
@@ -38,7 +40,7 @@ class ReducedRotor:
         """(M, D, K) at ``speed_rpm``; M is the identity (M-orthonormal basis)."""
         K = self.K0 + sum((c.at(speed_rpm) * P for c, P in self.k_parts), np.zeros_like(self.K0))
         C = self.C0 + sum((c.at(speed_rpm) * P for c, P in self.c_parts), np.zeros_like(self.C0))
-        return np.eye(self.size), C + speed_rpm * RPM * self.G, K
+        return np.eye(self.size), C + speed_rpm * RPM * self.G, K + speed_rpm * RPM * self.Kc
 
 
 def _project_entries(entries, T):
@@ -99,7 +101,8 @@ def reduce_rotor(rig, n_modes: int = 20, ref_speed_rpm: float = 0.0, force_patte
     K0 = T.T @ (band_to_sparse(m.K, m.bw) @ T)
     C0 = T.T @ (band_to_sparse(m.C, m.bw) @ T)
     G = T.T @ (band_to_sparse(m.G, m.bw) @ T)
-    return ReducedRotor(T=T, K0=K0, C0=C0, G=G, k_parts=_project_entries(m.k_speed, T),
+    Kc = T.T @ (band_to_sparse(m.Kc, m.bw) @ T)
+    return ReducedRotor(T=T, K0=K0, C0=C0, G=G, Kc=Kc, k_parts=_project_entries(m.k_speed, T),
                         c_parts=_project_entries(m.c_speed, T), n_modes=k)
 
 
@@ -109,8 +112,7 @@ def reduced_modes(reduced: ReducedRotor, speed_rpm: float, count: int):
     r = reduced.size
     A = np.block([[np.zeros((r, r)), np.eye(r)], [-K, -D]])
     lam = np.linalg.eigvals(A)
-    lam = lam[lam.imag > 1e-9 * np.maximum(np.abs(lam), 1.0)]
-    return lam[np.argsort(lam.imag)][:count]
+    return lam[lowest_oscillatory(lam, count)]
 
 
 def reduced_sweep(reduced: ReducedRotor, system, speeds_rpm, wiring=None, avc: bool = False) -> np.ndarray:

@@ -41,7 +41,7 @@ def sweep_response(system: RotorSystem, speeds_rpm, dofs=None, kernel: str = "nu
     if kernel == "numba":
         failed = sweep_solve(*system.row_bands(), *args)
     else:
-        failed = sweep_solve_lapack(m.K, m.M, m.C, m.G, *args)
+        failed = sweep_solve_lapack(m.K, m.M, m.C, m.G, m.Kc, *args)
     if failed:
         warnings.warn(f"dynamic stiffness singular at {failed} speed(s): response set to NaN there",
                       RuntimeWarning, stacklevel=2)

@@ -26,11 +26,12 @@ class RotorSystem:
         return self.model.mesh.n_nodes
 
     def row_bands(self):
-        """K, M, C, G in the row band layout of the sweep kernel (computed once)."""
+        """K, M, C, G, Kc in the row band layout of the sweep kernel (computed once)."""
         if self._row_bands is None:
             from ..fe.sweep_kernels import band_to_rows
             self._row_bands = tuple(band_to_rows(a, self.mats.bw) for a in
-                                    (self.mats.K, self.mats.M, self.mats.C, self.mats.G))
+                                    (self.mats.K, self.mats.M, self.mats.C, self.mats.G,
+                                             self.mats.Kc))
         return self._row_bands
 
     def node_translations(self) -> tuple[np.ndarray, np.ndarray]:

@@ -7,7 +7,11 @@ Equation of motion, spin speed Omega (rad/s):
 Shaft elements are computed together and scattered by the numba kernels in
 :mod:`rotorsim.fe.shaft_kernels`; disks, housings and bearings are few and are
 placed with vectorized numpy.  Shaft damping, where a section gives it, is
-``alpha M_e + beta K_e`` per element (stationary frame).  Bearing and housing coefficients that depend on
+``alpha M_e + beta K_e`` per element (stationary frame) plus internal damping
+``eta K_e`` acting on the velocity relative to the spinning shaft: in the fixed
+frame that is ``eta K_e q' - Omega eta K_e J q``, so it adds ``eta K_e`` to C and
+the circulatory (skew-symmetric) ``Kc = -eta K_e J`` per unit spin speed to K,
+``J`` turning each node's (x, y) and (rot_x, rot_y) by +90 degrees about z.  Bearing and housing coefficients that depend on
 speed are kept apart as (row, col, sign, coefficient) entries and added per
 speed.
 """
@@ -25,6 +29,9 @@ from .shaft_kernels import scatter_banded, shaft_element_matrices
 _SHEAR = {"timoshenko": True, "rayleigh": False, "euler": False}
 _ROTARY = {"timoshenko": True, "rayleigh": True, "euler": False}
 _PAIR = {"xx": (0, 0), "xy": (0, 1), "yx": (1, 0), "yy": (1, 1)}
+RPM = 2.0 * np.pi / 60.0
+# +90 degrees about z on one element's DOFs (x, y, rot_x, rot_y) of both nodes
+_TURN = np.kron(np.eye(4), np.array([[0.0, -1.0], [1.0, 0.0]]))
 
 
 @dataclass
@@ -56,13 +63,14 @@ class GlobalMatrices:
     K: np.ndarray          # speed-independent part of K
     C: np.ndarray          # speed-independent part of C
     G: np.ndarray          # gyroscopic matrix per unit spin speed (rad/s)
+    Kc: np.ndarray         # circulatory stiffness per unit spin speed (internal damping)
     k_speed: SpeedEntries
     c_speed: SpeedEntries
     fixed_dofs: np.ndarray
 
     def stiffness_damping_at(self, speed_rpm: float) -> tuple[np.ndarray, np.ndarray]:
-        """Band-stored K and C at one speed (speed-dependent entries added)."""
-        K = self.K.copy()
+        """Band-stored K and C at one speed (speed-dependent entries and Omega Kc added)."""
+        K = self.K + (speed_rpm * RPM) * self.Kc
         C = self.C.copy()
         for target, entries in ((K, self.k_speed), (C, self.c_speed)):
             if entries.rows.size:
@@ -123,7 +131,7 @@ def assemble_global_matrices(model: Model) -> GlobalMatrices:
     n, bw = model.n_dof, model.bandwidth
     mesh = model.mesh
     shape = (2 * bw + 1, n)
-    M, K, C, G = (np.zeros(shape) for _ in range(4))
+    M, K, C, G, Kc = (np.zeros(shape) for _ in range(5))
     beam = model.beam
     if mesh.n_elements:
         Ke, Me, Ge = shaft_element_matrices(mesh.length, mesh.od, mesh.id, mesh.E, mesh.G,
@@ -132,9 +140,12 @@ def assemble_global_matrices(model: Model) -> GlobalMatrices:
         scatter_banded(K, bw, dofs, Ke)
         scatter_banded(M, bw, dofs, Me)
         scatter_banded(G, bw, dofs, Ge)
-        if np.any(mesh.damping_alpha) or np.any(mesh.damping_beta):
-            Ce = (mesh.damping_alpha[:, None, None] * Me + mesh.damping_beta[:, None, None] * Ke)
-            scatter_banded(C, bw, dofs, Ce)
+        eta = mesh.damping_internal[:, None, None]
+        if np.any(mesh.damping_alpha) or np.any(mesh.damping_beta) or np.any(eta):
+            beta = mesh.damping_beta[:, None, None] + eta
+            scatter_banded(C, bw, dofs, mesh.damping_alpha[:, None, None] * Me + beta * Ke)
+        if np.any(eta):
+            scatter_banded(Kc, bw, dofs, np.ascontiguousarray(-eta * (Ke @ _TURN)))
     disks = model.rig.disks
     if disks:
         d0 = model.node_dof[[mesh.node_at(d.x) for d in disks]]
@@ -160,7 +171,7 @@ def assemble_global_matrices(model: Model) -> GlobalMatrices:
     for kind, target in (("k", K), ("c", C)):
         for _, i, j, sign, coef in constant[kind]:
             target[bw + i - j, j] += sign * float(coef.value)
-    return GlobalMatrices(n=n, bw=bw, M=M, K=K, C=C, G=G,
+    return GlobalMatrices(n=n, bw=bw, M=M, K=K, C=C, G=G, Kc=Kc,
                           k_speed=_speed_entries(varying["k"]),
                           c_speed=_speed_entries(varying["c"]),
                           fixed_dofs=model.fixed_dofs)
@@ -183,5 +194,5 @@ def restrict_to_free(mats: GlobalMatrices) -> tuple[GlobalMatrices, np.ndarray]:
 
     band = lambda ab: restrict_band(ab, mats.bw, free)  # noqa: E731
     return GlobalMatrices(n=free.size, bw=mats.bw, M=band(mats.M), K=band(mats.K), C=band(mats.C),
-                          G=band(mats.G), k_speed=entries(mats.k_speed), c_speed=entries(mats.c_speed),
+                          G=band(mats.G), Kc=band(mats.Kc), k_speed=entries(mats.k_speed), c_speed=entries(mats.c_speed),
                           fixed_dofs=np.zeros(0, dtype=np.int64)), free

@@ -1,7 +1,7 @@
 """Numba kernel: synchronous dynamic-stiffness solves for many speeds in one call.
 
-For each speed it fills Z = K - w^2 M + i w (C + w G) (plus speed-dependent
-bearing entries) into row-oriented band storage and solves Z Q = w^2 F by
+For each speed it fills Z = K - w^2 M + i w (C + w G) + w Kc (plus speed-dependent
+bearing entries; Kc is the circulatory stiffness of internal damping) into row-oriented band storage and solves Z Q = w^2 F by
 Gaussian elimination with partial pivoting inside the band.  LAPACK's zgbsv does
 the same, but for a bandwidth of 7-11 its per-column BLAS calls cost more than the
 arithmetic; one compiled loop over all speeds avoids that.  The plain twin is
@@ -92,7 +92,7 @@ def _solve_rows(R, kl, ku, b):
 
 
 @njit(cache=True)
-def sweep_solve(Kr, Mr, Cr, Gr, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c_cols, c_vals,
+def sweep_solve(Kr, Mr, Cr, Gr, KCr, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c_cols, c_vals,
                 out_dofs, out):
     """Fill ``out[s, :] = Q[out_dofs]`` for every speed; returns the failed-speed count.
 
@@ -111,7 +111,8 @@ def sweep_solve(Kr, Mr, Cr, Gr, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c
             continue
         for i in range(n):
             for d in range(2 * bw + 1):
-                R[i, d] = Kr[i, d] - w * w * Mr[i, d] + 1j * w * (Cr[i, d] + w * Gr[i, d])
+                R[i, d] = (Kr[i, d] + w * KCr[i, d] - w * w * Mr[i, d]
+                           + 1j * w * (Cr[i, d] + w * Gr[i, d]))
             for d in range(2 * bw + 1, width):
                 R[i, d] = 0.0
             b[i] = w * w * F[i]
@@ -129,7 +130,7 @@ def sweep_solve(Kr, Mr, Cr, Gr, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c
     return failed
 
 
-def sweep_solve_lapack(Kab, Mab, Cab, Gab, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c_cols,
+def sweep_solve_lapack(Kab, Mab, Cab, Gab, KCab, bw, omegas, F, k_rows, k_cols, k_vals, c_rows, c_cols,
                        c_vals, out_dofs, out):
     """Plain twin of :func:`sweep_solve`: column band storage and LAPACK zgbsv per speed."""
     failed = 0
@@ -137,7 +138,7 @@ def sweep_solve_lapack(Kab, Mab, Cab, Gab, bw, omegas, F, k_rows, k_cols, k_vals
         if w == 0.0:
             out[s] = 0.0
             continue
-        Z = Kab - w * w * Mab + 1j * w * (Cab + w * Gab)
+        Z = Kab + w * KCab - w * w * Mab + 1j * w * (Cab + w * Gab)
         np.add.at(Z, (bw + k_rows - k_cols, k_cols), k_vals[s])
         np.add.at(Z, (bw + c_rows - c_cols, c_cols), 1j * w * c_vals[s])
         try:

@@ -27,6 +27,7 @@ class Mesh:
     kappa: np.ndarray
     damping_alpha: np.ndarray   # 1/s, shaft C_e = alpha M_e + beta K_e
     damping_beta: np.ndarray    # s
+    damping_internal: np.ndarray  # s, rotating frame: C_rot = internal K_e
 
     @property
     def n_nodes(self) -> int:
@@ -69,7 +70,7 @@ def build_mesh(rig: Rig, extra_positions=()) -> Mesh:
         if kappa is None:
             kappa = float(cowper_shear_coefficient(sec.od, sec.id, mat.nu))
         props.extend([(sec.od, sec.id, mat.E, mat.G, mat.rho, kappa,
-                       sec.damping_alpha, sec.damping_beta)] * sec.elements)
+                       sec.damping_alpha, sec.damping_beta, sec.damping_internal)] * sec.elements)
     bounds = np.asarray(bounds)
     tol = _merge_tolerance(bounds[-1])
     # which element each original element boundary belongs to is kept through `owner`
@@ -82,4 +83,5 @@ def build_mesh(rig: Rig, extra_positions=()) -> Mesh:
     owner = np.searchsorted(bounds, mid) - 1
     p = np.asarray(props, float)[owner]
     return Mesh(node_x=nodes, length=np.diff(nodes), od=p[:, 0], id=p[:, 1], E=p[:, 2],
-                G=p[:, 3], rho=p[:, 4], kappa=p[:, 5], damping_alpha=p[:, 6], damping_beta=p[:, 7])
+                G=p[:, 3], rho=p[:, 4], kappa=p[:, 5], damping_alpha=p[:, 6], damping_beta=p[:, 7],
+                damping_internal=p[:, 8])

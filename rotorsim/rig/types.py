@@ -41,6 +41,8 @@ class Section:
     # stationary proportional damping of the shaft: C_e = alpha M_e + beta K_e
     damping_alpha: float = 0.0     # 1/s
     damping_beta: float = 0.0      # s
+    # internal (rotating-frame) damping of the shaft material: C_rot = internal K_e
+    damping_internal: float = 0.0  # s
 
 
 @dataclass(frozen=True)

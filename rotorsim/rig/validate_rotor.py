@@ -17,7 +17,7 @@ from .validate import Checker, as_list, item, join, parse_number
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
 SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient", "damping")
-DAMPING_KEYS = ("alpha", "beta")
+DAMPING_KEYS = ("alpha", "beta", "internal")
 DISK_MASS_KEYS = ("mass", "Ip", "Id")
 DISK_GEOMETRY_KEYS = ("od", "id", "width", "material")
 DISK_KEYS = ("name", "x") + DISK_MASS_KEYS + DISK_GEOMETRY_KEYS
@@ -123,26 +123,30 @@ def check_shaft(ck: Checker, data: dict, materials, declared):
         mat = _material_ref(ck, sec, path, materials, declared)
         n = ck.integer(sec, "elements", path, default=1, ge=1)
         kappa = ck.number(sec, "shear_coefficient", path, default=None, gt=0.0)
-        alpha, beta = _section_damping(ck, sec, path)
+        alpha, beta, internal = _section_damping(ck, sec, path)
         length = None if (ln is None or length is None) else length + ln
-        if None not in (ln, od, inner, mat, n, alpha, beta):
+        if None not in (ln, od, inner, mat, n, alpha, beta, internal):
             out.append(Section(length=ln, od=od, id=inner, material=mat, elements=n,
-                               shear_coefficient=kappa, damping_alpha=alpha, damping_beta=beta))
+                               shear_coefficient=kappa, damping_alpha=alpha, damping_beta=beta,
+                               damping_internal=internal))
     return tuple(out), length
 
 
 def _section_damping(ck: Checker, sec: dict, path: str):
-    """``damping: {alpha, beta}`` (both >= 0, default 0): C_e = alpha M_e + beta K_e."""
+    """``damping: {alpha, beta, internal}`` (each >= 0, default 0).
+
+    Stationary ``C_e = alpha M_e + beta K_e``; ``internal`` is the material's
+    viscous damping in the rotating frame, ``internal K_e``.
+    """
     if "damping" not in sec:
-        return 0.0, 0.0
+        return 0.0, 0.0, 0.0
     where = join(path, "damping")
-    block = ck.mapping(sec["damping"], where,
-                       "a mapping {alpha: 1/s, beta: s} (C = alpha M + beta K of the shaft)")
+    block = ck.mapping(sec["damping"], where, "a mapping {alpha: 1/s, beta: s, internal: s}"
+                       " (C = alpha M + beta K of the shaft, internal: rotating-frame beta)")
     if block is None:
-        return None, None
+        return None, None, None
     ck.keys(block, where, DAMPING_KEYS)
-    return (ck.number(block, "alpha", where, default=0.0, ge=0.0),
-            ck.number(block, "beta", where, default=0.0, ge=0.0))
+    return tuple(ck.number(block, key, where, default=0.0, ge=0.0) for key in DAMPING_KEYS)
 
 
 def disk_from_geometry(material: Material, od: float, inner: float, width: float):
