@@ -120,3 +120,20 @@ def test_reduced_model_keeps_internal_damping():
         assert np.allclose(-lam.real / np.abs(lam), full.damping_ratio, rtol=0, atol=2e-4)
     # at 8000 rpm the first forward mode is unstable in both models
     assert full.damping_ratio[0] < 0 and lam[0].real > 0
+
+
+def test_demonstration_rig_loses_stability_above_its_first_critical():
+    """rigs/internal_damping.yaml: supercritical only (an isotropic rotor with internal damping
+    is stable below its first forward critical), and stable without the internal damping."""
+    with open("rigs/internal_damping.yaml") as fh:
+        data = yaml.safe_load(fh)
+    rig = rig_from_dict(data, source="internal_damping.yaml")
+    speeds = np.linspace(0.0, 12000.0, 241)
+    critical = min(rotorsim.campbell(rig, np.linspace(0.0, 12000.0, 49)).critical_speeds_rpm)
+    res = rotorsim.stability(rig, speeds)
+    assert len(res.unstable_ranges) == 1
+    lo, hi = res.unstable_ranges[0]
+    assert critical < lo < 12000.0 and hi == 12000.0
+    assert lo == pytest.approx(4750.0, abs=100.0)          # as the rig file states
+    data["shaft"][0]["damping"] = {"internal": 0.0}
+    assert rotorsim.stability(rig_from_dict(data, source="<no internal>"), speeds).stable
