@@ -12,14 +12,13 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigs
 
-from ..fe.assembly import GlobalMatrices
+from ..fe.assembly import RPM, GlobalMatrices
 from ..fe.banded import BandLU, band_to_sparse
 
 # Free DOFs up to which a dense eig of everything is used.  Measured on the
 # benchmark rotor (benchmarks/): shift-invert ARPACK is already faster from about
 # 40 free DOFs (44 DOFs: 8 ms vs 32 ms; 204 DOFs: 16 ms vs 330 ms dense).
 DENSE_LIMIT = 40
-RPM = 2.0 * np.pi / 60.0
 
 
 @dataclass

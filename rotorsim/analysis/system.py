@@ -5,10 +5,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..fe.assembly import GlobalMatrices, assemble_global_matrices, restrict_to_free
+from ..fe.assembly import RPM, GlobalMatrices, assemble_global_matrices, restrict_to_free
 from ..model.model import Model, build_model
 
-RPM = 2.0 * np.pi / 60.0
+__all__ = ["RPM", "RotorSystem", "prepare"]
 
 
 @dataclass

@@ -6,14 +6,16 @@ Equation of motion, spin speed Omega (rad/s):
 
 Shaft elements are computed together and scattered by the numba kernels in
 :mod:`rotorsim.fe.shaft_kernels`; disks, housings and bearings are few and are
-placed with vectorized numpy.  Shaft damping, where a section gives it, is
-``alpha M_e + beta K_e`` per element (stationary frame) plus internal damping
-``eta K_e`` acting on the velocity relative to the spinning shaft: in the fixed
-frame that is ``eta K_e q' - Omega eta K_e J q``, so it adds ``eta K_e`` to C and
-the circulatory (skew-symmetric) ``Kc = -eta K_e J`` per unit spin speed to K,
-``J`` turning each node's (x, y) and (rot_x, rot_y) by +90 degrees about z.  Bearing and housing coefficients that depend on
+placed with vectorized numpy.  Bearing and housing coefficients that depend on
 speed are kept apart as (row, col, sign, coefficient) entries and added per
 speed.
+
+Shaft damping, where a section gives it, is ``alpha M_e + beta K_e`` per element
+(stationary frame) plus internal damping ``eta K_e`` acting on the velocity
+relative to the spinning shaft: in the fixed frame that is
+``eta K_e q' - Omega eta K_e J q``, so it adds ``eta K_e`` to C and the
+circulatory (skew-symmetric) ``Kc = -eta K_e J`` per unit spin speed to K, ``J``
+turning each node's (x, y) and (rot_x, rot_y) by +90 degrees about z.
 """
 from __future__ import annotations
 
@@ -29,7 +31,7 @@ from .shaft_kernels import scatter_banded, shaft_element_matrices
 _SHEAR = {"timoshenko": True, "rayleigh": False, "euler": False}
 _ROTARY = {"timoshenko": True, "rayleigh": True, "euler": False}
 _PAIR = {"xx": (0, 0), "xy": (0, 1), "yx": (1, 0), "yy": (1, 1)}
-RPM = 2.0 * np.pi / 60.0
+RPM = 2.0 * np.pi / 60.0       # rad/s per rpm
 # +90 degrees about z on one element's DOFs (x, y, rot_x, rot_y) of both nodes
 _TURN = np.kron(np.eye(4), np.array([[0.0, -1.0], [1.0, 0.0]]))
 
@@ -194,5 +196,6 @@ def restrict_to_free(mats: GlobalMatrices) -> tuple[GlobalMatrices, np.ndarray]:
 
     band = lambda ab: restrict_band(ab, mats.bw, free)  # noqa: E731
     return GlobalMatrices(n=free.size, bw=mats.bw, M=band(mats.M), K=band(mats.K), C=band(mats.C),
-                          G=band(mats.G), Kc=band(mats.Kc), k_speed=entries(mats.k_speed), c_speed=entries(mats.c_speed),
+                          G=band(mats.G), Kc=band(mats.Kc), k_speed=entries(mats.k_speed),
+                          c_speed=entries(mats.c_speed),
                           fixed_dofs=np.zeros(0, dtype=np.int64)), free

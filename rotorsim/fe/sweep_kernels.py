@@ -1,10 +1,11 @@
 """Numba kernel: synchronous dynamic-stiffness solves for many speeds in one call.
 
 For each speed it fills Z = K - w^2 M + i w (C + w G) + w Kc (plus speed-dependent
-bearing entries; Kc is the circulatory stiffness of internal damping) into row-oriented band storage and solves Z Q = w^2 F by
-Gaussian elimination with partial pivoting inside the band.  LAPACK's zgbsv does
-the same, but for a bandwidth of 7-11 its per-column BLAS calls cost more than the
-arithmetic; one compiled loop over all speeds avoids that.  The plain twin is
+bearing entries; Kc is the circulatory stiffness of internal damping) into
+row-oriented band storage and solves Z Q = w^2 F by Gaussian elimination with
+partial pivoting inside the band.  LAPACK's zgbsv does the same, but for a
+bandwidth of 7-11 its per-column BLAS calls cost more than the arithmetic; one
+compiled loop over all speeds avoids that.  The plain twin is
 :func:`sweep_solve_lapack`, which the tests compare against.
 
 Row storage: ``R[i, c - i + kl]`` holds A[i, c]; width 2 kl + ku + 1 leaves room

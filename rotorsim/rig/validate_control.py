@@ -197,9 +197,9 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
         ck.keys(entry, "controller", CONTROLLER_KEYS["pd"])
         params["kp"] = ck.number(entry, "kp", "controller")
         params["kd"] = ck.number(entry, "kd", "controller")
-        for key in ("derivative_filter_hz", "command_limit"):
-            if key in entry:
-                params[key] = ck.number(entry, key, "controller", gt=0.0)
+        if "derivative_filter_hz" in entry:
+            params["derivative_filter_hz"] = ck.number(entry, "derivative_filter_hz", "controller",
+                                                       gt=0.0)
     elif kind == "transfer_function":
         ck.keys(entry, "controller", CONTROLLER_KEYS["transfer_function"])
         num = _polynomial(ck, entry, "num", "controller")
@@ -213,13 +213,11 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
                    f"of den ({_degree(den)})")
             num = None
         params["num"], params["den"] = num, den
-        if "command_limit" in entry:
-            params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
     elif kind == "state_space":
         ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
         params.update(_state_space(ck, entry))
-        if "command_limit" in entry:
-            params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
+    if kind is not None and "command_limit" in entry:
+        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
     ok = ok and None not in params.values()
     loops = _loops(ck, entry, sensors, actuators)
     if not ok or loops is None:
