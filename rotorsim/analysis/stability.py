@@ -36,6 +36,14 @@ class StabilityResult:
     avc: bool = True
     model: str = "full"
     rig_name: str = ""
+    has_controller: bool = True
+
+    @property
+    def title(self) -> str:
+        """What was analysed: the closed loop (AVC on or off) or a rotor with no controller."""
+        if not self.has_controller:
+            return f"{self.rig_name}: stability (no controller)"
+        return f"{self.rig_name}: closed-loop stability (AVC {'on' if self.avc else 'off'})"
 
     @property
     def stable(self) -> bool:
@@ -57,8 +65,7 @@ class StabilityResult:
 
     def summary(self) -> str:
         k = int(np.argmin(self.damping_ratio))
-        lines = [f"{self.rig_name}: closed-loop stability (AVC {'on' if self.avc else 'off'}, {self.model} model), "
-                 f"{self.speed_rpm[0]:g}..{self.speed_rpm[-1]:g} rpm",
+        lines = [f"{self.title}, {self.model} model, {self.speed_rpm[0]:g}..{self.speed_rpm[-1]:g} rpm",
                  f"  least damped: zeta {self.damping_ratio[k]:.5f} at {self.frequency_hz[k]:.2f} Hz, "
                  f"{self.speed_rpm[k]:g} rpm"]
         if self.stable:
@@ -106,4 +113,4 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
     return StabilityResult(speed_rpm=speeds, frequency_hz=f, damping_ratio=z, max_real_part=mr,
                            unstable_ranges=runs_where(speeds, unstable), avc=avc,
                            model="full" if reduced is None else f"reduced ({reduced.size} coordinates)",
-                           rig_name=system.model.rig.name)
+                           rig_name=system.model.rig.name, has_controller=has_ctrl)

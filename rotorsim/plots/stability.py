@@ -17,7 +17,6 @@ def plot_stability(result):
     ax_f.set_xlabel("speed (rpm)")
     ax_z.grid(alpha=0.3)
     ax_f.grid(alpha=0.3)
-    ax_z.set_title(f"{result.rig_name}: closed-loop stability (AVC {'on' if result.avc else 'off'})",
-                   fontsize=10)
+    ax_z.set_title(result.title, fontsize=10)
     fig.tight_layout()
     return fig
