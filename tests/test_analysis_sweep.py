@@ -73,7 +73,8 @@ def test_sweep_equals_dense_solve_with_housing_and_speed_dependent_bearings():
     rig = rotorsim.load_rig(ROOT / "rigs" / "housing_example.yaml")
     speeds = np.array([500.0, 2100.0, 4444.0, 7000.0, 9500.0])  # 9500: beyond the table (held flat)
     model, ref = _dense_reference(rig, speeds)
-    res = rotorsim.sweep(rig, speeds)
+    with pytest.warns(RuntimeWarning, match="the rotor is unstable"):   # above ~4000 rpm, by design
+        res = rotorsim.sweep(rig, speeds)
     xd, yd = model.translational_dofs()
     scale = np.max(np.abs(ref[:, xd]), axis=1, keepdims=True)
     assert np.max(np.abs(res.node_x - ref[:, xd]) / scale) < 1e-9

@@ -16,6 +16,7 @@ from scipy.sparse.linalg import splu
 
 from ..control.wiring import Wiring, wire
 from ..fe.banded import band_to_sparse
+from .passivity import passive_rotor
 from .stations import response_probes
 from .sweep import SweepResult, sweep as open_loop_sweep
 from .system import RPM, RotorSystem, prepare
@@ -72,7 +73,7 @@ class ClosedLoopSweepResult(SweepResult):
         return d
 
 
-def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13):
+def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13, what=None):
     """A steady state exists at an unstable speed too, but nothing would reach it: say so."""
     from .reduction import reduce_rotor
     from .stability import FULL_LIMIT, closed_loop_poles
@@ -84,7 +85,8 @@ def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13):
         if np.any(lam.real > 1e-9 * np.abs(lam)):
             bad.append(s)
     if bad:
-        warnings.warn(f"the closed loop (AVC {'on' if avc else 'off'}) is unstable at "
+        what = what or f"the closed loop (AVC {'on' if avc else 'off'})"
+        warnings.warn(f"{what} is unstable at "
                       f"{min(bad):.0f}..{max(bad):.0f} rpm of this sweep (rotorsim stability gives the "
                       "ranges): the steady state there is not reached", RuntimeWarning, stacklevel=3)
 
@@ -99,7 +101,10 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None) -> SweepResult:
     system = prepare(rig)
     wiring = wire(system)
     if wiring.empty:
-        return open_loop_sweep(system, speeds_rpm, at=at)
+        result = open_loop_sweep(system, speeds_rpm, at=at)
+        if not passive_rotor(system.model.rig, result.speed_rpm):
+            _warn_if_unstable(system, wiring, result.speed_rpm, False, what="the rotor")
+        return result
     has_ctrl = system.model.rig.controller is not None
     avc = has_ctrl if avc is None else bool(avc and has_ctrl)
     speeds = np.asarray(speeds_rpm, float)
