@@ -11,14 +11,20 @@ from rotorsim.model.sections import area_and_inertia, cowper_shear_coefficient
 from fe_helpers import STEEL, uniform_shaft
 
 ROOT = Path(__file__).resolve().parents[1]
-VALIDATION = ROOT.parent / "shared" / "validation"
+SHARED = ROOT.parent / "shared" / "validation"
+COPY = ROOT / "tests" / "data" / "validation"   # the same files, for checkouts without ../shared
 
 
 def _validation(name):
-    path = VALIDATION / name
-    if not path.exists():
-        pytest.skip(f"{path} not present")
+    path = SHARED / name if (SHARED / name).exists() else COPY / name
     return json.loads(path.read_text())
+
+
+@pytest.mark.parametrize("name", ["friswell_5_9_1.json", "nelson_mcvaugh_vm247.json"])
+def test_copied_validation_data_equals_the_shared_files(name):
+    if not (SHARED / name).exists():
+        pytest.skip(f"{SHARED / name} not present: the copy in tests/data/validation is used")
+    assert json.loads((SHARED / name).read_text()) == json.loads((COPY / name).read_text())
 
 
 @pytest.mark.parametrize("speed", ["0", "4000"])

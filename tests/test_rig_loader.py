@@ -15,6 +15,8 @@ from rotorsim.rig import Coefficient, load_rig, rig_from_dict
 
 RIGS = Path(__file__).resolve().parents[1] / "rigs"
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "validation"
+if not SHARED.is_dir():   # a checkout without ../shared: the copy kept with the tests
+    SHARED = Path(__file__).resolve().parent / "data" / "validation"
 
 
 def minimal(**extra):
@@ -87,7 +89,6 @@ def test_nelson_rig_matches_published_mesh():
     assert rig.analysis["campbell"]["stop_rpm"] >= 96457  # covers the published criticals
 
 
-@pytest.mark.skipif(not SHARED.is_dir(), reason="shared validation data not present")
 def test_nelson_rig_agrees_with_shared_file():
     import json
     ref = json.loads((SHARED / "nelson_mcvaugh_vm247.json").read_text())
