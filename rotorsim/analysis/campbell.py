@@ -43,9 +43,10 @@ class CampbellResult:
 
     def csv_table(self):
         n = self.frequency_hz.shape[1]
-        header = ["speed_rpm"] + [f"mode{m + 1}_hz" for m in range(n)] + [f"mode{m + 1}_whirl" for m in range(n)]
-        rows = [[float(s)] + [float(f) for f in self.frequency_hz[k]] + [self.whirl[m][k] for m in range(n)]
-                for k, s in enumerate(self.speed_rpm)]
+        header = (["speed_rpm"] + [f"mode{m + 1}_hz" for m in range(n)]
+                  + [f"mode{m + 1}_damping_ratio" for m in range(n)] + [f"mode{m + 1}_whirl" for m in range(n)])
+        rows = [[float(s)] + [float(f) for f in self.frequency_hz[k]] + [float(z) for z in self.damping_ratio[k]]
+                + [self.whirl[m][k] for m in range(n)] for k, s in enumerate(self.speed_rpm)]
         return header, rows
 
     def summary(self) -> str:
