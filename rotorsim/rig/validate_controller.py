@@ -1,0 +1,147 @@
+"""Validation of the rig's ``controller``: its type's own keys and its loops."""
+from __future__ import annotations
+
+from ..errors import MISSING
+from .types import ControllerSpec, Loop
+from .validate import Checker, as_list, item, join
+
+CONTROLLER_TYPES = ("pd", "transfer_function", "state_space")
+CONTROLLER_KEYS = {
+    "pd": ("type", "kp", "kd", "derivative_filter_hz", "command_limit", "loops"),
+    "transfer_function": ("type", "num", "den", "command_limit", "loops"),
+    "state_space": ("type", "A", "B", "C", "D", "command_limit", "loops"),
+}
+LOOP_KEYS = ("sensor", "actuator", "gain")
+
+
+def _polynomial(ck: Checker, entry: dict, key: str, path: str):
+    where = join(path, key)
+    seq = entry.get(key, MISSING)
+    expected = "a list of numbers, ascending powers of s (b0, b1, b2, ...)"
+    seq = as_list(seq)
+    if not seq:
+        ck.add(where, entry.get(key, MISSING), expected)
+        return None
+    nums = [ck.value_number(v, item(where, j)) for j, v in enumerate(seq)]
+    return None if None in nums else tuple(nums)
+
+
+def _degree(coefs) -> int:
+    nonzero = [j for j, c in enumerate(coefs) if c != 0.0]
+    return nonzero[-1] if nonzero else -1
+
+
+def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
+    raw = data.get("controller")
+    if raw is None:
+        return None
+    entry = ck.mapping(raw, "controller", "a controller {type, ..., loops}")
+    if entry is None:
+        return None
+    kind = ck.text(entry, "type", "controller", choices=CONTROLLER_TYPES)
+    params, ok = {}, kind is not None
+    if kind == "pd":
+        ck.keys(entry, "controller", CONTROLLER_KEYS["pd"])
+        params["kp"] = ck.number(entry, "kp", "controller")
+        params["kd"] = ck.number(entry, "kd", "controller")
+        if "derivative_filter_hz" in entry:
+            params["derivative_filter_hz"] = ck.number(entry, "derivative_filter_hz", "controller",
+                                                       gt=0.0)
+    elif kind == "transfer_function":
+        ck.keys(entry, "controller", CONTROLLER_KEYS["transfer_function"])
+        num = _polynomial(ck, entry, "num", "controller")
+        den = _polynomial(ck, entry, "den", "controller")
+        if den is not None and _degree(den) < 0:
+            ck.add("controller.den", entry["den"], "a denominator that is not all zeros")
+            den = None
+        elif num is not None and den is not None and _degree(num) > _degree(den):
+            ck.add("controller.num", entry["num"],
+                   f"a proper transfer function: degree of num ({_degree(num)}) <= degree "
+                   f"of den ({_degree(den)})")
+            num = None
+        params["num"], params["den"] = num, den
+    elif kind == "state_space":
+        ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
+        params.update(_state_space(ck, entry))
+    if kind is not None and "command_limit" in entry:
+        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
+    ok = ok and None not in params.values()
+    loops = _loops(ck, entry, sensors, actuators)
+    if not ok or loops is None:
+        return None
+    return ControllerSpec(type=kind, params=params, loops=loops)
+
+
+def _matrix(ck: Checker, entry: dict, key: str, rows, cols, required=True):
+    """A numeric matrix (list of rows) of shape ``rows x cols`` (``None`` = any).
+
+    A single row or column may also be written as a flat list, and a 1 x 1
+    matrix as a number.  Returns a tuple of row tuples, or ``None`` after
+    recording a problem.
+    """
+    where = join("controller", key)
+    value = entry.get(key, MISSING)
+    if value is MISSING and not required:
+        return ((0.0,) * cols,) * rows if rows and cols else None
+    shape = f"{rows if rows is not None else 'n'} x {cols if cols is not None else 'n'}"
+    expected = f"a {shape} matrix of numbers, as a list of rows"
+    if isinstance(value, (list, tuple)) and value and not isinstance(value[0], (list, tuple)):
+        value = [list(value)] if rows == 1 else [[v] for v in value]
+    elif not isinstance(value, (list, tuple, dict)) and value is not MISSING and rows in (1, None) \
+            and cols in (1, None):
+        number = ck.value_number(value, where)
+        return None if number is None else ((number,),)
+    if (not isinstance(value, list) or not value
+            or not all(isinstance(r, (list, tuple)) and r for r in value)
+            or len({len(r) for r in value}) != 1
+            or (rows is not None and len(value) != rows)
+            or (cols is not None and len(value[0]) != cols)):
+        ck.add(where, entry.get(key, MISSING), expected)
+        return None
+    out = [[ck.value_number(v, f"{where}[{i}][{j}]") for j, v in enumerate(r)]
+           for i, r in enumerate(value)]
+    return None if any(None in r for r in out) else tuple(tuple(r) for r in out)
+
+
+def _state_space(ck: Checker, entry: dict) -> dict:
+    """``A`` (n x n), ``B`` (n x 1), ``C`` (1 x n), ``D`` (1 x 1, default 0) of a SISO controller."""
+    a = _matrix(ck, entry, "A", None, None)
+    if a is not None and len(a) != len(a[0]):
+        ck.add("controller.A", entry["A"], f"a square matrix (it is {len(a)} x {len(a[0])})")
+        a = None
+    n = len(a) if a is not None else None
+    b = _matrix(ck, entry, "B", n, 1) if n is not None else None
+    c = _matrix(ck, entry, "C", 1, n) if n is not None else None
+    d = _matrix(ck, entry, "D", 1, 1, required=False)
+    return {"A": a, "B": b, "C": c, "D": d}
+
+
+def _loops(ck: Checker, entry: dict, sensors: set, actuators: set):
+    seq = ck.sequence(entry, "loops", "controller",
+                      "a list of at least one loop {sensor, actuator, gain}", required=True)
+    if seq is None:
+        return None
+    out, ok = [], True
+    for i, raw in enumerate(seq):
+        path = item("controller.loops", i)
+        loop = ck.mapping(raw, path, "a loop {sensor, actuator, gain}")
+        if loop is None:
+            ok = False
+            continue
+        ck.keys(loop, path, LOOP_KEYS)
+        refs = {}
+        for key, names in (("sensor", sensors), ("actuator", actuators)):
+            known = ", ".join(sorted(names)) or f"no {key}s are defined"
+            value = loop.get(key, MISSING)
+            if not isinstance(value, str) or value not in names:
+                article = "an" if key[0] in "aeiou" else "a"
+                ck.add(join(path, key), value, f"the name of {article} {key} in the rig ({known})")
+                refs[key] = None
+            else:
+                refs[key] = value
+        gain = ck.number(loop, "gain", path, default=1.0)
+        if None in (refs["sensor"], refs["actuator"], gain):
+            ok = False
+        else:
+            out.append(Loop(sensor=refs["sensor"], actuator=refs["actuator"], gain=gain))
+    return tuple(out) if ok else None
