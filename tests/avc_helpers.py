@@ -1,4 +1,10 @@
 """A small rig with transfer-function actuators and PD loops, for the AVC tests."""
+import numpy as np
+
+from rotorsim.analysis.eigen import system_at
+from rotorsim.control.state_space import closed_loop
+from rotorsim.control.wiring import wire
+from rotorsim.fe.banded import band_to_sparse
 from rotorsim.rig import rig_from_dict
 
 TF_ACTUATOR_X = {"command": {"num": [2.0], "den": [1.0, 1e-4]},
@@ -37,3 +43,18 @@ def avc_rig_dict(kp=1.0, kd=0.002, disk_sensor=False):
 
 def avc_rig(**kw):
     return rig_from_dict(avc_rig_dict(**kw), source="<avc test>")
+
+
+def state_space_steady_state(system, speed_rpm, avc=True):
+    """Independent path to the steady state: the full first-order closed loop at w = Omega.
+
+    f(t) = Re[F z], z = w^2 e^{i w t} = F_r Re(z) - F_i Im(z): the inputs (Re z, Im z)
+    have phasors (w^2, -i w^2), as the run-up drives them.  Returns (state phasor x,
+    the closed loop, full-model DOF response).
+    """
+    F = system.imbalance_force()
+    M, K, D = (band_to_sparse(a, system.mats.bw).toarray() for a in system_at(system.mats, speed_rpm))
+    cl = closed_loop(M, D, K, None, wire(system), avc, forces=np.c_[F.real, -F.imag])
+    w = speed_rpm * np.pi / 30
+    x = np.linalg.solve(1j * w * np.eye(cl.A.shape[0]) - cl.A, cl.B @ np.array([1.0, -1j]) * w * w)
+    return x, cl, system.expand(x[:system.mats.n])

@@ -5,11 +5,9 @@ import pytest
 import rotorsim
 from rotorsim.analysis.eigen import system_at
 from rotorsim.analysis.system import prepare
-from rotorsim.control.state_space import closed_loop
-from rotorsim.control.wiring import wire
 from rotorsim.fe.banded import band_to_sparse
 
-from avc_helpers import avc_rig
+from avc_helpers import avc_rig, state_space_steady_state
 
 
 def _asc(c, s):
@@ -68,16 +66,8 @@ def test_closed_loop_sweep_equals_state_space_frequency_response():
     speeds = np.array([900.0, 3300.0, 6100.0])
     res = rotorsim.sweep(rig, speeds, avc=True)
     system = prepare(rig)
-    wiring = wire(system)
-    F = system.imbalance_force()
     for k, s in enumerate(speeds):
-        M, K, D = (band_to_sparse(a, system.mats.bw).toarray() for a in system_at(system.mats, s))
-        cl = closed_loop(M, D, K, None, wiring, True, forces=np.c_[F.real, -F.imag])
-        w = s * np.pi / 30
-        # f(t) = Re[F z], z = w^2 e^{i w t}: = F_r Re(z) - F_i Im(z); the inputs (Re z, Im z)
-        # have phasors (w^2, -i w^2), as the run-up drives them
-        x = np.linalg.solve(1j * w * np.eye(cl.A.shape[0]) - cl.A, cl.B @ np.array([1.0, -1j]) * w * w)
-        q = system.expand(x[:system.mats.n])
+        _, _, q = state_space_steady_state(system, s)
         xd, _ = system.model.translational_dofs()
         assert np.allclose(res.node_x[k], q[xd], rtol=1e-8, atol=1e-8 * np.max(np.abs(q[xd])))
 

@@ -20,6 +20,12 @@ def run(args) -> int:
     print(f"  {len(rig.disks)} disks, {len(rig.bearings)} bearings "
           f"({sum(b.housing is not None for b in rig.bearings)} in housings), {len(rig.supports)} supports, "
           f"{len(rig.imbalance)} imbalances")
-    print(f"  {len(rig.sensors)} sensors, {len(rig.actuators)} actuators"
-          + (f", {rig.controller.type} controller with {len(rig.controller.loops)} loops" if rig.controller else ""))
+    ctrl = rig.controller
+    if ctrl is None:
+        what = ""
+    elif ctrl.is_mimo:
+        what = f", {ctrl.type} controller with {len(ctrl.inputs)} inputs and {len(ctrl.outputs)} outputs"
+    else:
+        what = f", {ctrl.type} controller with {len(ctrl.loops)} loops"
+    print(f"  {len(rig.sensors)} sensors, {len(rig.actuators)} actuators{what}")
     return 0

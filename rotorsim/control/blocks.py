@@ -84,6 +84,17 @@ def state_space_transfer(a, b, c, d) -> TransferFunction:
     return tf(num[::-1] * scale, den[::-1] * scale)
 
 
+def state_space_response(a, b, c, d, s) -> np.ndarray:
+    """``C (sI - A)^-1 B + D`` at every ``s``: (len(s), p, m) complex."""
+    a, b, c, d = (np.atleast_2d(np.asarray(x, float)) for x in (a, b, c, d))
+    s = np.atleast_1d(np.asarray(s, complex))
+    eye = np.eye(a.shape[0])
+    out = np.empty((s.size, c.shape[0], b.shape[1]), complex)
+    for k, sk in enumerate(s):
+        out[k] = c @ np.linalg.solve(sk * eye - a, b) + d
+    return out
+
+
 @dataclass(frozen=True)
 class LoopPath:
     """``L(s) = v s + P(s)``: an optional velocity gain and a proper remainder."""

@@ -5,9 +5,11 @@ The rotor enters as second-order matrices in some coordinates ``q = T eta``
 
     M eta'' + D eta' + K eta = T^T (f_ext + sum_i sigma_i e_{a_i} F_i)
 
-State ``x = [eta, eta', actuator states..., loop states...]``.  Commands are
-``u_i = -sum_l (C_l x_l + D_l y_l + v_l y_l')`` with ``y_l = sigma_l q[d_l]``
-(zero when AVC is off), forces ``F_i = C_i xa_i + Dc_i u_i + Dm_i m_i``.
+State ``x = [eta, eta', actuator states..., loop states..., MIMO sensor states...,
+MIMO controller states]``.  Commands are ``u_i = -sum_l (C_l x_l + D_l y_l + v_l y_l')``
+with ``y_l = sigma_l q[d_l]`` (zero when AVC is off), plus ``-(C_c x_c + D_c y)`` of a
+MIMO controller whose inputs ``y_j`` are its sensors' outputs; forces
+``F_i = C_i xa_i + Dc_i u_i + Dm_i m_i``.
 """
 from __future__ import annotations
 
@@ -50,11 +52,16 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
     row = (lambda d: np.eye(r)[d]) if T is None else (lambda d: T[d])
     acts = [p.realization for p in wiring.actuators]
     paths = [lp.realization for lp in wiring.loops]
+    mimo = wiring.mimo if avc else None
+    sens = list(mimo.sensor_realizations) if mimo is not None else []
     na = [a.n_states for a in acts]
     nl = [p.n_states for p in paths]
-    N = 2 * r + sum(na) + sum(nl)
+    ns = [S.n_states for S in sens]
+    nc = mimo.A.shape[0] if mimo is not None else 0
+    N = 2 * r + sum(na) + sum(nl) + sum(ns) + nc
     a0 = 2 * r + np.concatenate([[0], np.cumsum(na)]).astype(int)
     l0 = a0[-1] + np.concatenate([[0], np.cumsum(nl)]).astype(int)
+    s0 = l0[-1] + np.concatenate([[0], np.cumsum(ns)]).astype(int)
     q, v = slice(0, r), slice(r, 2 * r)
     A = np.zeros((N, N))
     A[q, v] = np.eye(r)
@@ -69,6 +76,21 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
             U[lp.actuator, v] -= lp.path.velocity_gain * c
             A[xs, q] += np.outer(P.B[:, 0], c)
             A[xs, xs] += P.A
+    if mimo is not None:
+        Y = np.zeros((len(sens), N))         # sensor outputs y_j as rows over the state
+        for j, S in enumerate(sens):
+            c = mimo.signs[j] * row(mimo.dofs[j])
+            xs = slice(s0[j], s0[j + 1])
+            Y[j, xs] = S.C[0]
+            Y[j, q] += S.D[0, 0] * c
+            A[xs, q] += np.outer(S.B[:, 0], c)
+            A[xs, xs] += S.A
+        xc = slice(s0[-1], N)
+        A[xc, xc] += mimo.A
+        A[xc] += mimo.B @ Y
+        for i, a in enumerate(mimo.outputs):
+            U[a, xc] -= mimo.C[i]
+            U[a] -= mimo.D[i] @ Y
     force_rows = np.zeros((r, N))  # T^T sum_i b_i F_i, before M^-1
     cmd_force = np.zeros((r, len(acts)))   # the same for an extra command du_i
     Bcmd = np.zeros((N, len(acts)))

@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError, Problem
-from .blocks import LoopPath, controller_transfer, loop_path, sensor_transfer
+from ..lti import realize
+from .blocks import LoopPath, controller_transfer, loop_path, sensor_transfer, state_space_response
 
 
 @dataclass(frozen=True)
@@ -36,10 +37,36 @@ class Loop:
 
 
 @dataclass(frozen=True)
+class MimoController:
+    """A multi-input multi-output controller: sensor readings y in, commands u = -(C x + D y) out.
+
+    Input ``j`` is sensor ``j`` (its transfer function ``sensors[j]`` applied to
+    ``signs[j] q[dofs[j]]``); output ``i`` drives ``Wiring.actuators[outputs[i]]``.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    dofs: tuple
+    signs: tuple
+    sensors: tuple             # TransferFunction per input
+    sensor_realizations: tuple
+    outputs: tuple
+
+    def paths(self, s) -> np.ndarray:
+        """``K_ij(s) S_j(s)``: command i per station motion j, (len(s), p, m), before the minus sign."""
+        s = np.atleast_1d(np.asarray(s, complex))
+        k = state_space_response(self.A, self.B, self.C, self.D, s)
+        return k * np.array([sens(s) for sens in self.sensors]).T[:, None, :]
+
+
+@dataclass(frozen=True)
 class Wiring:
     actuators: tuple
     loops: tuple
     command_limit: float | None = None
+    mimo: MimoController | None = None
 
     @property
     def empty(self) -> bool:
@@ -65,12 +92,28 @@ class Wiring:
                 rows.append(port.dof)
                 cols.append(lp.dof)
                 vals.append(port.sign * lp.sign * hc[lp.actuator] * lp.path(s_arr))
+            for i, j, a, path in self._mimo_paths(s_arr):
+                port = self.actuators[a]
+                rows.append(port.dof)
+                cols.append(self.mimo.dofs[j])
+                vals.append(port.sign * self.mimo.signs[j] * hc[a] * path)
         v = np.array(vals, complex).reshape(len(vals), s_arr.size).T
         return np.array(rows, dtype=np.int64), np.array(cols, dtype=np.int64), (v if np.ndim(s) else v[0])
 
     def command_per_motion(self, s):
         """[(actuator, sensor DOF, gain)]: command u_i = sum gain * q[dof] at Laplace ``s``."""
-        return [(lp.actuator, lp.dof, -lp.sign * lp.path(s)) for lp in self.loops]
+        out = [(lp.actuator, lp.dof, -lp.sign * lp.path(s)) for lp in self.loops]
+        out += [(a, self.mimo.dofs[j], -self.mimo.signs[j] * path)
+                for i, j, a, path in self._mimo_paths(np.atleast_1d(np.asarray(s, complex)))]
+        return out
+
+    def _mimo_paths(self, s):
+        """(output i, input j, actuator index, K_ij S_j at every s) of the MIMO controller."""
+        if self.mimo is None:
+            return []
+        P = self.mimo.paths(s)
+        return [(i, j, a, P[:, i, j]) for i, a in enumerate(self.mimo.outputs)
+                for j in range(P.shape[2])]
 
 
 def wire(system) -> Wiring:
@@ -95,7 +138,20 @@ def wire(system) -> Wiring:
         ports.append(ActuatorPort(a.name, a.model, dof, sign, a.model.state_space()))
     loops = []
     limit = None
-    if rig.controller is not None:
+    mimo = None
+    if rig.controller is not None and rig.controller.is_mimo:
+        limit = rig.controller.params.get("command_limit")
+        sensors = {s.name: s for s in rig.sensors}
+        index = {p.name: k for k, p in enumerate(ports)}
+        where = [free_dof(sensors[n].station, sensors[n].direction, f"controller.inputs[{j}]")
+                 for j, n in enumerate(rig.controller.inputs)]
+        tfs = tuple(sensor_transfer(sensors[n]) for n in rig.controller.inputs)
+        p = rig.controller.params
+        mimo = MimoController(*(np.array(p[k], float) for k in "ABCD"),
+                              dofs=tuple(d for d, _ in where), signs=tuple(sg for _, sg in where),
+                              sensors=tfs, sensor_realizations=tuple(realize(t) for t in tfs),
+                              outputs=tuple(index[n] for n in rig.controller.outputs if n in index))
+    elif rig.controller is not None:
         ctrl = controller_transfer(rig.controller)
         limit = rig.controller.params.get("command_limit")
         sensors = {s.name: s for s in rig.sensors}
@@ -111,4 +167,4 @@ def wire(system) -> Wiring:
             loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path, path.state_space()))
     if problems:
         raise InputError(problems)
-    return Wiring(tuple(ports), tuple(loops), None if limit is None else float(limit))
+    return Wiring(tuple(ports), tuple(loops), None if limit is None else float(limit), mimo)

@@ -172,6 +172,13 @@ class ControllerSpec:
     type: str
     params: dict[str, Any]
     loops: tuple[Loop, ...] = ()
+    # a multi-input multi-output state_space controller names its ports instead of loops
+    inputs: tuple[str, ...] = ()      # sensor names: the columns of B and D
+    outputs: tuple[str, ...] = ()     # actuator names: the rows of C and D
+
+    @property
+    def is_mimo(self) -> bool:
+        return bool(self.inputs)
 
 
 @dataclass(frozen=True)

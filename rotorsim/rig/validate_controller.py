@@ -1,4 +1,10 @@
-"""Validation of the rig's ``controller``: its type's own keys and its loops."""
+"""Validation of the rig's ``controller``: its type's own keys and its loops.
+
+A ``state_space`` controller is either one SISO ``C(s)`` used in every loop
+(``loops``), or a multi-input multi-output block that names its ports:
+``inputs`` (sensors, the columns of B and D) and ``outputs`` (actuators, the rows
+of C and D), commands ``u = -(C x + D y)``, ``x' = A x + B y``.
+"""
 from __future__ import annotations
 
 from ..errors import MISSING
@@ -9,7 +15,7 @@ CONTROLLER_TYPES = ("pd", "transfer_function", "state_space")
 CONTROLLER_KEYS = {
     "pd": ("type", "kp", "kd", "derivative_filter_hz", "command_limit", "loops"),
     "transfer_function": ("type", "num", "den", "command_limit", "loops"),
-    "state_space": ("type", "A", "B", "C", "D", "command_limit", "loops"),
+    "state_space": ("type", "A", "B", "C", "D", "command_limit", "loops", "inputs", "outputs"),
 }
 LOOP_KEYS = ("sensor", "actuator", "gain")
 
@@ -62,6 +68,8 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
         params["num"], params["den"] = num, den
     elif kind == "state_space":
         ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
+        if "inputs" in entry or "outputs" in entry:
+            return _mimo(ck, entry, sensors, actuators)
         params.update(_state_space(ck, entry))
     if kind is not None and "command_limit" in entry:
         params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
@@ -70,6 +78,42 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
     if not ok or loops is None:
         return None
     return ControllerSpec(type=kind, params=params, loops=loops)
+
+
+def _ports(ck: Checker, entry: dict, key: str, names: set, what: str):
+    """A list of distinct names of ``what`` (sensors or actuators) under ``key``."""
+    where = join("controller", key)
+    known = ", ".join(sorted(names)) or f"no {what}s are defined"
+    seq = ck.sequence(entry, key, "controller", f"a list of {what} names ({known})", required=True)
+    if seq is None:
+        return None
+    out = []
+    for i, name in enumerate(seq):
+        if not isinstance(name, str) or name not in names:
+            ck.add(item(where, i), name, f"the name of a {what} in the rig ({known})")
+            return None
+        if name in out:
+            ck.add(item(where, i), name, f"each {what} once")
+            return None
+        out.append(name)
+    return tuple(out)
+
+
+def _mimo(ck: Checker, entry: dict, sensors: set, actuators: set):
+    """A state_space controller with ``inputs`` and ``outputs`` (no ``loops``)."""
+    if "loops" in entry:
+        ck.add("controller.loops", entry["loops"],
+               "no loops with inputs/outputs (a MIMO controller names its ports instead)")
+    inputs = _ports(ck, entry, "inputs", sensors, "sensor")
+    outputs = _ports(ck, entry, "outputs", actuators, "actuator")
+    if inputs is None or outputs is None:
+        return None
+    params = _state_space(ck, entry, m=len(inputs), p=len(outputs))
+    if "command_limit" in entry:
+        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
+    if None in params.values() or "loops" in entry:
+        return None
+    return ControllerSpec(type="state_space", params=params, inputs=inputs, outputs=outputs)
 
 
 def _matrix(ck: Checker, entry: dict, key: str, rows, cols, required=True):
@@ -103,16 +147,16 @@ def _matrix(ck: Checker, entry: dict, key: str, rows, cols, required=True):
     return None if any(None in r for r in out) else tuple(tuple(r) for r in out)
 
 
-def _state_space(ck: Checker, entry: dict) -> dict:
-    """``A`` (n x n), ``B`` (n x 1), ``C`` (1 x n), ``D`` (1 x 1, default 0) of a SISO controller."""
+def _state_space(ck: Checker, entry: dict, m: int = 1, p: int = 1) -> dict:
+    """``A`` (n x n), ``B`` (n x m), ``C`` (p x n), ``D`` (p x m, default 0)."""
     a = _matrix(ck, entry, "A", None, None)
     if a is not None and len(a) != len(a[0]):
         ck.add("controller.A", entry["A"], f"a square matrix (it is {len(a)} x {len(a[0])})")
         a = None
     n = len(a) if a is not None else None
-    b = _matrix(ck, entry, "B", n, 1) if n is not None else None
-    c = _matrix(ck, entry, "C", 1, n) if n is not None else None
-    d = _matrix(ck, entry, "D", 1, 1, required=False)
+    b = _matrix(ck, entry, "B", n, m) if n is not None else None
+    c = _matrix(ck, entry, "C", p, n) if n is not None else None
+    d = _matrix(ck, entry, "D", p, m, required=False)
     return {"A": a, "B": b, "C": c, "D": d}
 
 
