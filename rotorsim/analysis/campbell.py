@@ -4,7 +4,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq, linear_sum_assignment
 
 from .eigen import classify_whirl, damped_modes
 from .system import prepare
@@ -82,6 +81,10 @@ def campbell(rig, speeds_rpm, count: int = 8, harmonics=(1,), refine: bool = Tru
     n = min(min(len(s.eigenvalues) for s in sets), extra)
     freq = np.zeros((speeds.size, n))
     zeta = np.zeros((speeds.size, n))
+    # scipy.optimize costs 0.5 s to import: only Campbell diagrams pay for it, not
+    # every command that imports rotorsim.analysis
+    from scipy.optimize import linear_sum_assignment
+
     shapes = []
     prev = sets[0].shapes[trans][:, :n]
     for k, s in enumerate(sets):
@@ -121,6 +124,8 @@ def campbell(rig, speeds_rpm, count: int = 8, harmonics=(1,), refine: bool = Tru
 
 
 def _refine(system, px, py, trans, s0, s1, shape, h, count):
+    from scipy.optimize import brentq
+
     ref = shape[trans][:, None]
 
     def g(s):
