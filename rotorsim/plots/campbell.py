@@ -9,15 +9,20 @@ _STYLE = {"forward": ("tab:red", "-"), "backward": ("tab:blue", "--"), "mixed": 
 
 
 def plot_campbell(result):
-    fig, ax = new_figure(figsize=(7, 5))
+    """Frequencies over speed (with the harmonics and critical speeds), and below them
+    each mode's damping ratio, where a mode going unstable shows as a crossing of zero."""
+    fig, (ax, az) = new_figure(2, 1, figsize=(7, 7), sharex=True,
+                               gridspec_kw={"height_ratios": [3, 1.3]})
     s = result.speed_rpm
     for m in range(result.frequency_hz.shape[1]):
         f = result.frequency_hz[:, m]
+        z = result.damping_ratio[:, m]
         labels = result.whirl[m]
         # colour each segment by the whirl at its start
         for k in range(len(s) - 1):
             color, ls = _STYLE.get(labels[k], _STYLE["mixed"])
             ax.plot(s[k:k + 2], f[k:k + 2], ls, color=color, lw=1.4)
+            az.plot(s[k:k + 2], z[k:k + 2], ls, color=color, lw=1.2)
     for h in result.harmonics:
         ax.plot(s, h * s / 60.0, color="k", lw=0.8)
         ax.annotate(f"{h}X", (s[-1], h * s[-1] / 60.0), fontsize=8)
@@ -28,10 +33,13 @@ def plot_campbell(result):
     top = np.nanmax(result.frequency_hz) * 1.05 if result.frequency_hz.size else 1.0
     ax.set_ylim(0, top)
     ax.set_xlim(s[0], s[-1])
-    ax.set_xlabel("speed (rpm)")
     ax.set_ylabel("damped natural frequency (Hz)")
     ax.set_title(f"{result.rig_name}: Campbell diagram", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
+    az.axhline(0.0, color="k", lw=0.8)
+    az.set_ylabel("damping ratio")
+    az.set_xlabel("speed (rpm)")
+    az.grid(alpha=0.3)
     fig.tight_layout()
     return fig
