@@ -138,3 +138,22 @@ def test_demonstration_rig_loses_stability_above_its_first_critical():
     assert lo == pytest.approx(4750.0, abs=100.0)          # as the rig file states
     data["shaft"][0]["damping"] = {"internal": 0.0}
     assert rotorsim.stability(rig_from_dict(data, source="<no internal>"), speeds).stable
+
+
+def test_runup_grows_through_the_unstable_range_at_the_eigenvalue_rate():
+    """Above the onset the free whirl grows as exp(integral of max Re(lambda) dt): the run-up's
+    envelope (reduced model, time integration) against the full model's eigenvalues."""
+    rig = rotorsim.load_rig("rigs/internal_damping.yaml")
+    with pytest.warns(RuntimeWarning, match="the rotor is unstable"):
+        res = rotorsim.runup(rig, 0.0, 12000.0, 2.0)            # 6000 rpm per second
+    assert list(res.names) == ["x=0.5 x", "x=0.5 y"]   # no sensors: watched at the imbalance
+    env, s = res.envelope_m[0], res.speed_rpm
+
+    def peak(c):   # the free whirl (40 Hz) is slower than a revolution: max over a few of them
+        return env[np.abs(s - c) <= 150.0].max()
+
+    for a, b in ((8000.0, 10000.0), (9000.0, 11000.0)):
+        sp = np.linspace(a, b, 21)
+        growth = np.trapezoid(rotorsim.stability(rig, sp).max_real_part, sp / 6000.0)
+        assert growth > 2.0
+        assert np.log(peak(b) / peak(a)) == pytest.approx(growth, rel=0.08)

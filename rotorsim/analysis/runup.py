@@ -83,6 +83,8 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     ``speed_rpm`` optionally replaces the linear ramp by any function of time
     (s -> rpm).  The step resolves the fastest running speed with
     ``steps_per_cycle`` steps; ``progress(fraction)`` is called per block.
+    Stations: the rig's sensors and x and y at each ``at``; a rig with neither is
+    watched at its imbalance positions.
     """
     system = prepare(rig)
     wiring = wire(system)
@@ -104,6 +106,8 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     w, alpha, theta = _speed_profile(t, start_rpm, stop_rpm, duration_s, speed_rpm)
     z = (w**2 - 1j * alpha) * np.exp(1j * theta)
     u = np.ascontiguousarray(np.c_[z.real, z.imag])
+    if not at and not system.model.rig.sensors:
+        at = sorted({u.x for u in system.model.rig.imbalance})
     probes = response_probes(system, at)
 
     def build(speed_rad):
@@ -145,7 +149,8 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         if progress is not None:
             progress(i1 / n)
     if unstable_at:
-        warnings.warn(f"the closed loop is unstable at {min(unstable_at):.0f}..{max(unstable_at):.0f} rpm "
+        what = f"the closed loop (AVC {'on' if avc else 'off'})" if has_ctrl else "the rotor"
+        warnings.warn(f"{what} is unstable at {min(unstable_at):.0f}..{max(unstable_at):.0f} rpm "
                       "of this run-up", RuntimeWarning)
     rev = np.floor(theta / (2 * np.pi)).astype(np.int64)
     starts = np.r_[0, np.flatnonzero(np.diff(rev)) + 1]
