@@ -54,6 +54,8 @@ TABLE = [
     ("actuator_unknown_type", "actuators[0].type", "registered actuator type", 1),
     ("actuator_duplicate_names", "actuators[1].name", "not used before", 1),
     ("actuator_params_not_mapping", "actuators[0].params", "mapping of actuator parameters", 1),
+    ("shaft_damping_negative", "shaft[0].damping.internal", ">= 0", 1),
+    ("mimo_controller_bad_shape", "controller.B", "2 x 2 matrix", 1),
     ("controller_unknown_type", "controller.type", "'pd', 'transfer_function'", 2),
     ("controller_improper_tf", "controller.num", "proper transfer function", 2),
     ("loop_unknown_names", "controller.loops[0].sensor", "name of a sensor in the rig (px)", 2),
