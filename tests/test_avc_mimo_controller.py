@@ -104,3 +104,21 @@ def test_cli_check_and_sweep_of_a_mimo_rig(tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     ref = rotorsim.sweep(_mimo_rig(_coupled()), [1000.0, 2000.0, 3000.0]).to_dict()
     assert out["stations"][0]["amplitude_m"] == pytest.approx(ref["stations"][0]["amplitude_m"], rel=1e-12)
+
+
+def test_the_example_in_docs_control_md_loads_and_runs():
+    import re
+    from pathlib import Path
+
+    import yaml
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "control.md").read_text()
+    blocks = [yaml.safe_load(b) for b in re.findall(r"```yaml\n(.*?)```", text, re.S)]
+    (example,) = [b for b in blocks if "controller" in b]
+    data = avc_rig_dict(kp=KP, kd=KD)
+    data["controller"] = example["controller"]
+    rig = rig_from_dict(data, source="docs/control.md")
+    assert rig.controller.inputs == ("px", "py") and rig.controller.outputs == ("ax", "ay")
+    res = rotorsim.sweep(rig, [1500.0, 4000.0])
+    assert np.all(np.isfinite(res.node_x))
+    assert rotorsim.stability(rig, [1500.0, 4000.0]).stable
