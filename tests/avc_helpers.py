@@ -1,4 +1,6 @@
 """A small rig with transfer-function actuators and PD loops, for the AVC tests."""
+import copy
+
 import numpy as np
 
 from rotorsim.analysis.eigen import system_at
@@ -14,7 +16,8 @@ PD = {"kp": 1.0, "kd": 0.002, "derivative_filter_hz": 2000.0}
 
 
 def avc_rig_dict(kp=1.0, kd=0.002, disk_sensor=False):
-    return {
+    """A fresh dict every call (deep-copied), so a test may change it freely."""
+    return copy.deepcopy({
         "name": "AVC test rig",
         "materials": {"s": {"E": 2.1e11, "nu": 0.3, "rho": 7800.0}},
         "shaft": [{"length": 0.8, "od": 0.04, "material": "s", "elements": 8}],
@@ -38,7 +41,7 @@ def avc_rig_dict(kp=1.0, kd=0.002, disk_sensor=False):
         "controller": {"type": "pd", "kp": kp, "kd": kd, "derivative_filter_hz": 2000.0,
                        "loops": [{"sensor": "px", "actuator": "ax"},
                                  {"sensor": "py", "actuator": "ay", "gain": -1.0}]},
-    }
+    })
 
 
 def avc_rig(**kw):

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.sparse.linalg import ArpackNoConvergence, LinearOperator, eigs
+from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
 
 from ..fe.assembly import RPM, GlobalMatrices
 from ..fe.banded import BandLU, band_to_sparse
@@ -19,6 +19,7 @@ from ..fe.banded import BandLU, band_to_sparse
 # benchmark rotor (benchmarks/): shift-invert ARPACK is already faster from about
 # 40 free DOFs (44 DOFs: 8 ms vs 32 ms; 204 DOFs: 16 ms vs 330 ms dense).
 DENSE_LIMIT = 40
+DENSE_FALLBACK_LIMIT = 3000   # free DOFs up to which a failed ARPACK run is redone densely
 
 
 @dataclass
@@ -177,7 +178,14 @@ def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydof
     if method == "dense" or (method == "auto" and small):
         lam, vec = _dense_modes(M, K, D, mats.bw)
     else:
-        lam, vec = _sparse_modes(M, K, D, mats.bw, count)
+        try:
+            lam, vec = _sparse_modes(M, K, D, mats.bw, count)
+        except ArpackError:
+            # ARPACK gives up on extremely ill-conditioned pencils (a disk inertia of
+            # 1e300 next to a steel shaft); a dense solve still answers while it fits
+            if mats.n > DENSE_FALLBACK_LIMIT:
+                raise
+            lam, vec = _dense_modes(M, K, D, mats.bw)
     order = lowest_oscillatory(lam, count)
     lam, vec = lam[order], vec[:, order]
     trans = np.concatenate([xdofs, ydofs])

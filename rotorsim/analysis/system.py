@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import InputError, Problem
 from ..fe.assembly import RPM, GlobalMatrices, assemble_global_matrices, restrict_to_free
 from ..model.model import Model, build_model
 
@@ -66,6 +67,17 @@ class RotorSystem:
         return f[self.free]
 
 
+def _refuse_non_finite(mats: GlobalMatrices, rig) -> None:
+    """Every number of a rig is checked finite, but products of them can still overflow
+    (a stiffness of 1e300 on a shaft of 1e300 elements' worth of DOFs); say so plainly."""
+    bad = [name for name in ("M", "K", "C", "G", "Kc") if not np.all(np.isfinite(getattr(mats, name)))]
+    if bad:
+        raise InputError([Problem("(model)", rig.name,
+                                  f"numbers whose system matrices are finite in double precision "
+                                  f"({', '.join(bad)} overflow: a value near 1e300 or 1e-300 somewhere)",
+                                  rig.source)])
+
+
 def prepare(rig_or_system) -> RotorSystem:
     """A :class:`RotorSystem` from a :class:`Rig`, a :class:`Model` or itself."""
     if isinstance(rig_or_system, RotorSystem):
@@ -74,6 +86,7 @@ def prepare(rig_or_system) -> RotorSystem:
     if not isinstance(model, Model):  # pragma: no cover - defensive
         raise TypeError(f"expected a Rig or Model, got {type(rig_or_system).__name__}")
     mats, free = restrict_to_free(assemble_global_matrices(model))
+    _refuse_non_finite(mats, model.rig)
     reduced = -np.ones(model.n_dof, dtype=np.int64)
     reduced[free] = np.arange(free.size)
     return RotorSystem(model=model, mats=mats, free=free, reduced=reduced)

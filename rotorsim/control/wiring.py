@@ -116,6 +116,10 @@ class Wiring:
                 for j in range(P.shape[2])]
 
 
+def _finite(sys) -> bool:
+    return all(np.all(np.isfinite(m)) for m in (sys.A, sys.B, sys.C, sys.D))
+
+
 def wire(system) -> Wiring:
     """Resolve the rig's actuators, sensors and controller loops onto ``system``'s DOFs."""
     rig = system.model.rig
@@ -164,7 +168,17 @@ def wire(system) -> Wiring:
             except ValueError as err:
                 problems.append(Problem(f"controller.loops[{k}]", lp.sensor, str(err), rig.source))
                 continue
-            loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path, path.state_space()))
+            try:
+                with np.errstate(all="ignore"):   # overflow is reported below, as the rig's problem
+                    realization = path.state_space()
+            except ValueError:   # non-finite entries: the realization refuses them
+                realization = None
+            if realization is None or not (np.isfinite(path.velocity_gain) and _finite(realization)):
+                problems.append(Problem(f"controller.loops[{k}].gain", lp.gain,
+                                        "a gain whose loop (gain x controller x sensor) is finite in "
+                                        "double precision", rig.source))
+                continue
+            loops.append(Loop(lp.sensor, index[lp.actuator], dof, sign, path, realization))
     if problems:
         raise InputError(problems)
     return Wiring(tuple(ports), tuple(loops), None if limit is None else float(limit), mimo)

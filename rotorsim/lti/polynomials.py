@@ -54,10 +54,14 @@ def natural_scale(c: np.ndarray) -> float:
     """A frequency ``w0`` that makes ``c_k w0**k`` of comparable size (rad/s).
 
     It is the geometric mean of the root magnitudes, ``|c0/cn|**(1/n)``, with
-    leading or trailing zero roots left out.  Returns 1 for constants.
+    leading or trailing zero roots left out.  Returns 1 for constants and for
+    the zero polynomial (a channel that is absent, such as an actuator without a
+    motion term, has transfer function 0).
     """
     c = as_coefficients(c)
     nz = np.flatnonzero(c)
+    if nz.size == 0:
+        return 1.0
     lo, hi = nz[0], nz[-1]
     if hi == lo:
         return 1.0

@@ -193,10 +193,12 @@ class Checker:
         return number
 
     def integer(self, data: dict, key: str, path: str, default: Any = REQUIRED,
-                ge: int | None = None) -> int | None:
+                ge: int | None = None, le: int | None = None) -> int | None:
         """A whole number under ``key`` (``20``, ``20.0`` and ``"2e1"`` all qualify)."""
         where = join(path, key)
-        bound = f" >= {ge}" if ge is not None else ""
+        bound = " and ".join(b for b in (f">= {ge}" if ge is not None else "",
+                                          f"<= {le}" if le is not None else "") if b)
+        bound = f" {bound}" if bound else ""
         if key not in data:
             if default is REQUIRED:
                 self.add(where, MISSING, f"a whole number{bound}")
@@ -204,7 +206,8 @@ class Checker:
             return default
         value = data[key]
         number = parse_number(value)
-        if number is None or not number.is_integer() or (ge is not None and number < ge):
+        if (number is None or not number.is_integer() or (ge is not None and number < ge)
+                or (le is not None and number > le)):
             self.add(where, value, f"a whole number{bound}")
             return None
         return int(number)

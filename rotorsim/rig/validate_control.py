@@ -3,6 +3,8 @@
 """
 from __future__ import annotations
 
+import numpy as np
+
 from ..errors import MISSING, InputError
 from .types import DIRECTIONS, ActuatorSpec, Sensor, Station
 from .validate import Checker, item, join
@@ -124,10 +126,32 @@ def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
                    "a registered actuator type" + (f" ({known})" if known else ""))
         return None
     try:
-        return cls.from_params(params, key_path=join(path, "params"))
+        model = cls.from_params(params, key_path=join(path, "params"))
     except InputError as err:
         ck.merge(err.problems)
         return None
+    except Exception as err:  # a plug-in that fails on numbers it accepted: still the rig's problem
+        ck.add(join(path, "params"), params,
+               f"parameters a {kind!r} model can be built from ({type(err).__name__}: {err})")
+        return None
+    # the plug-in accepted its numbers; the analyses need its realization and its
+    # frequency response finite (coefficients near 1e300 pass a "finite number"
+    # check and still overflow)
+    if not callable(getattr(model, "state_space", None)):
+        return model       # not an Actuator (a stand-in); the wiring would say so
+    try:
+        with np.errstate(all="ignore"):   # overflow is reported below, as the rig's problem
+            sys = model.state_space()
+            values = [sys.A, sys.B, sys.C, sys.D, *model.transfer(2j * np.pi * np.array([1.0, 1e3]))]
+        finite = all(np.all(np.isfinite(v)) for v in values)
+        reason = "" if finite else "non-finite entries"
+    except Exception as err:  # any failure of a plug-in's model is the rig's problem
+        finite, reason = False, f"{type(err).__name__}: {err}"
+    if not finite:
+        ck.add(join(path, "params"), params, "parameters whose state-space realization and "
+               f"frequency response are finite (evaluating them gave {reason})")
+        return None
+    return model
 
 
 def check_actuators(ck: Checker, data: dict, length, housed: dict):

@@ -16,6 +16,7 @@ from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, I
 from .validate import Checker, as_list, item, join, parse_number
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
+MAX_ELEMENTS = 100_000        # per section: 10 times the largest benchmarked rotor
 SECTION_KEYS = ("length", "od", "id", "material", "elements", "shear_coefficient", "damping")
 DAMPING_KEYS = ("alpha", "beta", "internal")
 DISK_MASS_KEYS = ("mass", "Ip", "Id")
@@ -67,6 +68,11 @@ def check_materials(ck: Checker, data: dict):
                    "G (shear modulus) or nu (Poisson's ratio), not both")
         elif "G" in props:
             G = ck.number(props, "G", path, gt=0.0)
+            # the Poisson's ratio it implies feeds Cowper's shear coefficient
+            if G is not None and E is not None and not -1.0 < E / (2.0 * G) - 1.0 < 0.5:
+                ck.add(join(path, "G"), props["G"], f"a shear modulus > E/3 ({E / 3.0:g}) whose "
+                       "Poisson's ratio E/(2G) - 1 is above -1 in double precision")
+                G = None
         elif "nu" in props:
             nu = ck.number(props, "nu", path, gt=-1.0, lt=0.5)
             if nu is not None and E is not None:
@@ -121,15 +127,31 @@ def check_shaft(ck: Checker, data: dict, materials, declared):
         ln = ck.number(sec, "length", path, gt=0.0)
         od, inner = _diameters(ck, sec, path)
         mat = _material_ref(ck, sec, path, materials, declared)
-        n = ck.integer(sec, "elements", path, default=1, ge=1)
+        n = ck.integer(sec, "elements", path, default=1, ge=1, le=MAX_ELEMENTS)
         kappa = ck.number(sec, "shear_coefficient", path, default=None, gt=0.0)
         alpha, beta, internal = _section_damping(ck, sec, path)
         length = None if (ln is None or length is None) else length + ln
+        if None not in (ln, od, inner, mat, n) and not _finite_section(ln / n, od, inner, mat):
+            ck.add(path, {k: sec.get(k) for k in ("length", "od", "id", "elements") if k in sec},
+                   "a section whose elements have finite, non-zero stiffness and mass "
+                   "(E I / l^3 and rho A l, l = length / elements, in double precision)")
+            od = None
         if None not in (ln, od, inner, mat, n, alpha, beta, internal):
             out.append(Section(length=ln, od=od, id=inner, material=mat, elements=n,
                                shear_coefficient=kappa, damping_alpha=alpha, damping_beta=beta,
                                damping_internal=internal))
     return tuple(out), length
+
+
+def _finite_section(le: float, od: float, inner: float, mat: Material) -> bool:
+    """An element's stiffness and mass representable: 1e300 passes as a finite number."""
+    try:
+        EI = mat.E * math.pi * (od ** 4 - inner ** 4) / 64.0
+        rhoA = mat.rho * math.pi * (od ** 2 - inner ** 2) / 4.0
+        values = (EI, rhoA, EI / le ** 3, rhoA * le, mat.G * rhoA / mat.rho / le)
+    except (OverflowError, ZeroDivisionError):
+        return False
+    return all(math.isfinite(v) and v > 0.0 for v in values)
 
 
 def _section_damping(ck: Checker, sec: dict, path: str):
@@ -167,7 +189,7 @@ def default_names(entries, prefix: str) -> list[str]:
     An unnamed entry never clashes with a name the user wrote elsewhere in the
     list, so the only duplicate-name problems are the user's own.
     """
-    given = {e.get("name") for e in entries if isinstance(e, dict)}
+    given = {e.get("name") for e in entries if isinstance(e, dict) and isinstance(e.get("name"), str)}
     out, k = [], 0
     for i, _ in enumerate(entries):
         k = max(k, i + 1)
@@ -204,7 +226,14 @@ def check_disks(ck: Checker, data: dict, length, materials, declared):
             width = ck.number(disk, "width", path, gt=0.0)
             mat = _material_ref(ck, disk, path, materials, declared)
             if None not in (od, inner, width, mat):
-                props = disk_from_geometry(mat, od, inner, width)
+                try:
+                    props = disk_from_geometry(mat, od, inner, width)
+                except OverflowError:
+                    props = (math.inf,)
+                if not all(math.isfinite(v) for v in props):
+                    ck.add(path, {k: disk[k] for k in by_geometry},
+                           "a geometry whose mass and inertias are finite numbers")
+                    props = None
         elif by_mass:
             props = (ck.number(disk, "mass", path, gt=0.0),
                      ck.number(disk, "Ip", path, ge=0.0),
