@@ -59,3 +59,11 @@ class InputError(Exception):
             p if p.source else Problem(p.key_path, p.value, p.expected, source)
             for p in self.problems
         ])
+
+
+def ill_conditioned_mass() -> InputError:
+    """The mass matrix is positive definite in exact arithmetic (every mass > 0) but not
+    in floating point: the rig mixes magnitudes too far apart."""
+    return InputError([Problem("(model)", "the mass matrix",
+                               "rig numbers whose masses and inertias give a positive definite "
+                               "mass matrix in double precision (magnitudes too far apart)")])

@@ -12,6 +12,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
 
+from ..errors import ill_conditioned_mass
 from ..fe.assembly import RPM, GlobalMatrices
 from ..fe.banded import BandLU, band_to_sparse
 
@@ -57,7 +58,10 @@ def system_at(mats: GlobalMatrices, speed_rpm: float):
 def _dense_modes(M, K, D, bw):
     Md, Kd, Dd = (band_to_sparse(a, bw).toarray() for a in (M, K, D))
     n = Md.shape[0]
-    cho = sla.cho_factor(Md)
+    try:
+        cho = sla.cho_factor(Md)
+    except np.linalg.LinAlgError:
+        raise ill_conditioned_mass() from None
     A = np.zeros((2 * n, 2 * n))
     A[:n, n:] = np.eye(n)
     A[n:, :n] = -sla.cho_solve(cho, Kd)

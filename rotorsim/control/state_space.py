@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
+from ..errors import InputError, Problem, ill_conditioned_mass
 from .wiring import Wiring
 
 
@@ -110,12 +111,21 @@ def closed_loop(M, D, K, T, wiring: Wiring, avc: bool, forces=None) -> ClosedLoo
     if np.array_equal(M, np.eye(r)):   # an M-orthonormal reduced basis
         solve = lambda X: X  # noqa: E731
     else:
-        cho = sla.cho_factor(M)
+        try:
+            cho = sla.cho_factor(M)
+        except np.linalg.LinAlgError:
+            raise ill_conditioned_mass() from None
         solve = lambda X: sla.cho_solve(cho, X)  # noqa: E731
     A[v, :] += solve(force_rows)
     Bcmd[v] = solve(cmd_force)
     A[v, q] -= solve(K)
     A[v, v] -= solve(D)
+    if not np.all(np.isfinite(A)):
+        # each number of the rig is finite, but a stiffness-to-mass ratio can still
+        # overflow (a housing of 1e-300 kg on a 1e12 N/m spring)
+        raise InputError([Problem("(model)", "the first-order system matrix",
+                                  "rig numbers whose stiffness-to-mass ratios are finite in "
+                                  "double precision")])
     B = np.zeros((N, 0))
     if forces is not None:
         f = np.asarray(forces, float)

@@ -133,8 +133,9 @@ def check_shaft(ck: Checker, data: dict, materials, declared):
         length = None if (ln is None or length is None) else length + ln
         if None not in (ln, od, inner, mat, n) and not _finite_section(ln / n, od, inner, mat):
             ck.add(path, {k: sec.get(k) for k in ("length", "od", "id", "elements") if k in sec},
-                   "a section whose elements have finite, non-zero stiffness and mass "
-                   "(E I / l^3 and rho A l, l = length / elements, in double precision)")
+                   "a section whose elements have finite, non-zero stiffness and mass and a "
+                   "finite ratio of the two (E I / l^3, rho A l, l = length / elements, in "
+                   "double precision)")
             od = None
         if None not in (ln, od, inner, mat, n, alpha, beta, internal):
             out.append(Section(length=ln, od=od, id=inner, material=mat, elements=n,
@@ -148,7 +149,10 @@ def _finite_section(le: float, od: float, inner: float, mat: Material) -> bool:
     try:
         EI = mat.E * math.pi * (od ** 4 - inner ** 4) / 64.0
         rhoA = mat.rho * math.pi * (od ** 2 - inner ** 2) / 4.0
-        values = (EI, rhoA, EI / le ** 3, rhoA * le, mat.G * rhoA / mat.rho / le)
+        k, m = EI / le ** 3, rhoA * le
+        # and k / m: its square root is the element's frequency scale, which the
+        # first-order system (M^-1 K) carries
+        values = (EI, rhoA, k, m, mat.G * rhoA / mat.rho / le, k / m, m / k)
     except (OverflowError, ZeroDivisionError):
         return False
     return all(math.isfinite(v) and v > 0.0 for v in values)
