@@ -56,3 +56,12 @@ def test_sweep_warns_through_an_unstable_range_only():
         warnings.simplefilter("error")
         rotorsim.sweep(RIGS["housing_example"], np.linspace(0.0, 3000.0, 25))
         rotorsim.sweep(RIGS["internal_damping"], np.linspace(0.0, 4000.0, 25))
+
+
+def test_check_says_whether_the_bare_rotor_can_go_unstable(capsys):
+    from rotorsim.cli import main
+
+    assert main(["check", "rigs/friswell_5_9_1.yaml"]) == 0
+    assert "cannot become unstable" in capsys.readouterr().out
+    assert main(["check", "rigs/housing_example.yaml"]) == 0
+    assert "may become unstable" in capsys.readouterr().out

@@ -28,4 +28,12 @@ def run(args) -> int:
     else:
         what = f", {ctrl.type} controller with {len(ctrl.loops)} loops"
     print(f"  {len(rig.sensors)} sensors, {len(rig.actuators)} actuators{what}")
+    from ..analysis.passivity import passive_rotor
+
+    if passive_rotor(rig, [0.0, float("inf")]):
+        print("  without actuators the rotor cannot become unstable at any speed (symmetric, "
+              "positive semi-definite bearing coefficients; no internal shaft damping)")
+    else:
+        print("  without actuators the rotor may become unstable (cross-coupled or indefinite bearing "
+              "coefficients, or internal shaft damping): see `rotorsim stability`")
     return 0
