@@ -73,10 +73,10 @@ class ClosedLoopSweepResult(SweepResult):
         return d
 
 
-def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13, what=None):
+def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13):
     """A steady state exists at an unstable speed too, but nothing would reach it: say so."""
     from .reduction import reduce_rotor
-    from .stability import FULL_LIMIT, closed_loop_poles
+    from .stability import FULL_LIMIT, closed_loop_poles, unstable_subject
 
     reduced = reduce_rotor(system, n_modes=30, wiring=wiring) if system.mats.n > FULL_LIMIT else None
     bad = []
@@ -85,8 +85,7 @@ def _warn_if_unstable(system, wiring, speeds, avc, checks: int = 13, what=None):
         if np.any(lam.real > 1e-9 * np.abs(lam)):
             bad.append(s)
     if bad:
-        what = what or f"the closed loop (AVC {'on' if avc else 'off'})"
-        warnings.warn(f"{what} is unstable at "
+        warnings.warn(f"{unstable_subject(wiring, avc)} is unstable at "
                       f"{min(bad):.0f}..{max(bad):.0f} rpm of this sweep (rotorsim stability gives the "
                       "ranges): the steady state there is not reached", RuntimeWarning, stacklevel=3)
 
@@ -103,7 +102,7 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None) -> SweepResult:
     if wiring.empty:
         result = open_loop_sweep(system, speeds_rpm, at=at)
         if not passive_rotor(system.model.rig, result.speed_rpm):
-            _warn_if_unstable(system, wiring, result.speed_rpm, False, what="the rotor")
+            _warn_if_unstable(system, wiring, result.speed_rpm, False)
         return result
     has_ctrl = system.model.rig.controller is not None
     avc = has_ctrl if avc is None else bool(avc and has_ctrl)

@@ -19,7 +19,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.linalg as sla
-import scipy.sparse as sp
 from scipy.sparse.linalg import LinearOperator, eigs, splu
 
 from ..rig.types import Coefficient, Rig
@@ -120,9 +119,9 @@ def critical_speed_map(rig: Rig, stiffness_n_per_m, count: int = 4,
         raise ValueError("bearing stiffnesses must be finite and > 0")
     s0, s1 = prepare(_isotropic(rig, 0.0)), prepare(_isotropic(rig, 1.0))
     m = s0.mats
-    to = lambda ab: sp.csr_matrix(m.to_sparse(ab))  # noqa: E731
-    K0, dK = to(s0.mats.K), to(s1.mats.K) - to(s0.mats.K)
-    B = (to(m.M) - 1j * to(m.G)).tocsc()
+    K0 = m.to_sparse(m.K)
+    dK = s1.mats.to_sparse(s1.mats.K) - K0
+    B = (m.to_sparse(m.M) - 1j * m.to_sparse(m.G)).tocsc()
     xd, yd = s0.pairs()
 
     def solve(stiffnesses):

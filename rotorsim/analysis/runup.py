@@ -19,6 +19,7 @@ from ..control.state_space import closed_loop
 from ..control.wiring import wire
 from ..fe.transient_kernels import trapezoid_block, trapezoid_block_numpy
 from .reduction import reduce_rotor
+from .stability import unstable_subject
 from .stations import response_probes
 from .system import RPM, prepare
 
@@ -149,8 +150,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         if progress is not None:
             progress(i1 / n)
     if unstable_at:
-        what = f"the closed loop (AVC {'on' if avc else 'off'})" if has_ctrl else "the rotor"
-        warnings.warn(f"{what} is unstable at {min(unstable_at):.0f}..{max(unstable_at):.0f} rpm "
+        warnings.warn(f"{unstable_subject(wiring, avc)} is unstable at {min(unstable_at):.0f}..{max(unstable_at):.0f} rpm "
                       "of this run-up", RuntimeWarning)
     rev = np.floor(theta / (2 * np.pi)).astype(np.int64)
     starts = np.r_[0, np.flatnonzero(np.diff(rev)) + 1]

@@ -16,6 +16,11 @@ from .system import prepare
 FULL_LIMIT = 400   # free DOFs up to which the full model is used
 
 
+def unstable_subject(wiring, avc: bool) -> str:
+    """What an instability warning is about: the bare rotor, or the loop with its actuators."""
+    return "the rotor" if wiring.empty else f"the closed loop (AVC {'on' if avc else 'off'})"
+
+
 def closed_loop_poles(system, wiring, speed_rpm, avc, reduced=None) -> np.ndarray:
     """All closed-loop eigenvalues at one speed (full model, or ``reduced``)."""
     if reduced is None:

@@ -68,8 +68,8 @@ class RotorSystem:
 
 
 def _refuse_non_finite(mats: GlobalMatrices, rig) -> None:
-    """Every number of a rig is checked finite, but products of them can still overflow
-    (a stiffness of 1e300 on a shaft of 1e300 elements' worth of DOFs); say so plainly."""
+    """Every number of a rig is checked finite, but sums and products of them can still
+    overflow (two 1e308 stiffnesses on one DOF); say so as an input problem."""
     bad = [name for name in ("M", "K", "C", "G", "Kc") if not np.all(np.isfinite(getattr(mats, name)))]
     if bad:
         raise InputError([Problem("(model)", rig.name,

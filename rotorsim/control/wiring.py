@@ -92,7 +92,7 @@ class Wiring:
                 rows.append(port.dof)
                 cols.append(lp.dof)
                 vals.append(port.sign * lp.sign * hc[lp.actuator] * lp.path(s_arr))
-            for i, j, a, path in self._mimo_paths(s_arr):
+            for j, a, path in self._mimo_paths(s_arr):
                 port = self.actuators[a]
                 rows.append(port.dof)
                 cols.append(self.mimo.dofs[j])
@@ -104,20 +104,16 @@ class Wiring:
         """[(actuator, sensor DOF, gain)]: command u_i = sum gain * q[dof] at Laplace ``s``."""
         out = [(lp.actuator, lp.dof, -lp.sign * lp.path(s)) for lp in self.loops]
         out += [(a, self.mimo.dofs[j], -self.mimo.signs[j] * path)
-                for i, j, a, path in self._mimo_paths(np.atleast_1d(np.asarray(s, complex)))]
+                for j, a, path in self._mimo_paths(np.atleast_1d(np.asarray(s, complex)))]
         return out
 
     def _mimo_paths(self, s):
-        """(output i, input j, actuator index, K_ij S_j at every s) of the MIMO controller."""
+        """(input j, actuator index, K_ij S_j at every s) of the MIMO controller, output i."""
         if self.mimo is None:
             return []
         P = self.mimo.paths(s)
-        return [(i, j, a, P[:, i, j]) for i, a in enumerate(self.mimo.outputs)
+        return [(j, a, P[:, i, j]) for i, a in enumerate(self.mimo.outputs)
                 for j in range(P.shape[2])]
-
-
-def _finite(sys) -> bool:
-    return all(np.all(np.isfinite(m)) for m in (sys.A, sys.B, sys.C, sys.D))
 
 
 def wire(system) -> Wiring:
@@ -141,12 +137,11 @@ def wire(system) -> Wiring:
         dof, sign = free_dof(a.station, a.direction, f"actuators[{i}].x")
         ports.append(ActuatorPort(a.name, a.model, dof, sign, a.model.state_space()))
     loops = []
-    limit = None
     mimo = None
+    limit = rig.controller.params.get("command_limit") if rig.controller is not None else None
+    sensors = {s.name: s for s in rig.sensors}
+    index = {p.name: k for k, p in enumerate(ports)}
     if rig.controller is not None and rig.controller.is_mimo:
-        limit = rig.controller.params.get("command_limit")
-        sensors = {s.name: s for s in rig.sensors}
-        index = {p.name: k for k, p in enumerate(ports)}
         where = [free_dof(sensors[n].station, sensors[n].direction, f"controller.inputs[{j}]")
                  for j, n in enumerate(rig.controller.inputs)]
         tfs = tuple(sensor_transfer(sensors[n]) for n in rig.controller.inputs)
@@ -154,12 +149,9 @@ def wire(system) -> Wiring:
         mimo = MimoController(*(np.array(p[k], float) for k in "ABCD"),
                               dofs=tuple(d for d, _ in where), signs=tuple(sg for _, sg in where),
                               sensors=tfs, sensor_realizations=tuple(realize(t) for t in tfs),
-                              outputs=tuple(index[n] for n in rig.controller.outputs if n in index))
+                              outputs=tuple(index[n] for n in rig.controller.outputs))
     elif rig.controller is not None:
         ctrl = controller_transfer(rig.controller)
-        limit = rig.controller.params.get("command_limit")
-        sensors = {s.name: s for s in rig.sensors}
-        index = {p.name: k for k, p in enumerate(ports)}
         for k, lp in enumerate(rig.controller.loops):
             s = sensors[lp.sensor]
             dof, sign = free_dof(s.station, s.direction, f"controller.loops[{k}].sensor")
@@ -171,9 +163,9 @@ def wire(system) -> Wiring:
             try:
                 with np.errstate(all="ignore"):   # overflow is reported below, as the rig's problem
                     realization = path.state_space()
-            except ValueError:   # non-finite entries: the realization refuses them
+            except ValueError:   # a StateSpace refuses non-finite entries
                 realization = None
-            if realization is None or not (np.isfinite(path.velocity_gain) and _finite(realization)):
+            if realization is None or not np.isfinite(path.velocity_gain):
                 problems.append(Problem(f"controller.loops[{k}].gain", lp.gain,
                                         "a gain whose loop (gain x controller x sensor) is finite in "
                                         "double precision", rig.source))

@@ -141,10 +141,9 @@ def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
         return model       # not an Actuator (a stand-in); the wiring would say so
     try:
         with np.errstate(all="ignore"):   # overflow is reported below, as the rig's problem
-            sys = model.state_space()
-            values = [sys.A, sys.B, sys.C, sys.D, *model.transfer(2j * np.pi * np.array([1.0, 1e3]))]
-        finite = all(np.all(np.isfinite(v)) for v in values)
-        reason = "" if finite else "non-finite entries"
+            model.state_space()           # a StateSpace refuses non-finite entries (ValueError)
+            finite = all(np.all(np.isfinite(h)) for h in model.transfer(2j * np.pi * np.array([1.0, 1e3])))
+        reason = "" if finite else "a non-finite frequency response"
     except Exception as err:  # any failure of a plug-in's model is the rig's problem
         finite, reason = False, f"{type(err).__name__}: {err}"
     if not finite:

@@ -46,6 +46,8 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
         return None
     kind = ck.text(entry, "type", "controller", choices=CONTROLLER_TYPES)
     params, ok = {}, kind is not None
+    if kind is not None and "command_limit" in entry:
+        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
     if kind == "pd":
         ck.keys(entry, "controller", CONTROLLER_KEYS["pd"])
         params["kp"] = ck.number(entry, "kp", "controller")
@@ -69,10 +71,8 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
     elif kind == "state_space":
         ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
         if "inputs" in entry or "outputs" in entry:
-            return _mimo(ck, entry, sensors, actuators)
+            return _mimo(ck, entry, sensors, actuators, params)
         params.update(_state_space(ck, entry))
-    if kind is not None and "command_limit" in entry:
-        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
     ok = ok and None not in params.values()
     loops = _loops(ck, entry, sensors, actuators)
     if not ok or loops is None:
@@ -80,17 +80,29 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
     return ControllerSpec(type=kind, params=params, loops=loops)
 
 
+def _known(names: set, what: str) -> str:
+    return ", ".join(sorted(names)) or f"no {what}s are defined"
+
+
+def _name_in(ck: Checker, value, where: str, names: set, what: str):
+    """``value`` if it names one of ``names`` (the rig's sensors or actuators), else a problem."""
+    if isinstance(value, str) and value in names:
+        return value
+    article = "an" if what[0] in "aeiou" else "a"
+    ck.add(where, value, f"the name of {article} {what} in the rig ({_known(names, what)})")
+    return None
+
+
 def _ports(ck: Checker, entry: dict, key: str, names: set, what: str):
     """A list of distinct names of ``what`` (sensors or actuators) under ``key``."""
     where = join("controller", key)
-    known = ", ".join(sorted(names)) or f"no {what}s are defined"
-    seq = ck.sequence(entry, key, "controller", f"a list of {what} names ({known})", required=True)
+    seq = ck.sequence(entry, key, "controller", f"a list of {what} names ({_known(names, what)})",
+                      required=True)
     if seq is None:
         return None
     out = []
     for i, name in enumerate(seq):
-        if not isinstance(name, str) or name not in names:
-            ck.add(item(where, i), name, f"the name of a {what} in the rig ({known})")
+        if _name_in(ck, name, item(where, i), names, what) is None:
             return None
         if name in out:
             ck.add(item(where, i), name, f"each {what} once")
@@ -99,8 +111,9 @@ def _ports(ck: Checker, entry: dict, key: str, names: set, what: str):
     return tuple(out)
 
 
-def _mimo(ck: Checker, entry: dict, sensors: set, actuators: set):
-    """A state_space controller with ``inputs`` and ``outputs`` (no ``loops``)."""
+def _mimo(ck: Checker, entry: dict, sensors: set, actuators: set, params: dict):
+    """A state_space controller with ``inputs`` and ``outputs`` (no ``loops``);
+    ``params`` holds what all controller types share (``command_limit``)."""
     if "loops" in entry:
         ck.add("controller.loops", entry["loops"],
                "no loops with inputs/outputs (a MIMO controller names its ports instead)")
@@ -108,9 +121,7 @@ def _mimo(ck: Checker, entry: dict, sensors: set, actuators: set):
     outputs = _ports(ck, entry, "outputs", actuators, "actuator")
     if inputs is None or outputs is None:
         return None
-    params = _state_space(ck, entry, m=len(inputs), p=len(outputs))
-    if "command_limit" in entry:
-        params["command_limit"] = ck.number(entry, "command_limit", "controller", gt=0.0)
+    params = dict(params, **_state_space(ck, entry, m=len(inputs), p=len(outputs)))
     if None in params.values() or "loops" in entry:
         return None
     return ControllerSpec(type="state_space", params=params, inputs=inputs, outputs=outputs)
@@ -173,16 +184,8 @@ def _loops(ck: Checker, entry: dict, sensors: set, actuators: set):
             ok = False
             continue
         ck.keys(loop, path, LOOP_KEYS)
-        refs = {}
-        for key, names in (("sensor", sensors), ("actuator", actuators)):
-            known = ", ".join(sorted(names)) or f"no {key}s are defined"
-            value = loop.get(key, MISSING)
-            if not isinstance(value, str) or value not in names:
-                article = "an" if key[0] in "aeiou" else "a"
-                ck.add(join(path, key), value, f"the name of {article} {key} in the rig ({known})")
-                refs[key] = None
-            else:
-                refs[key] = value
+        refs = {key: _name_in(ck, loop.get(key, MISSING), join(path, key), names, key)
+                for key, names in (("sensor", sensors), ("actuator", actuators))}
         gain = ck.number(loop, "gain", path, default=1.0)
         if None in (refs["sensor"], refs["actuator"], gain):
             ok = False
