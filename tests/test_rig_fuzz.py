@@ -117,3 +117,17 @@ def test_the_cases_the_fuzzing_found():
     with pytest.raises(InputError) as err:                          # found when wiring the loop
         rotorsim.sweep(rig_from_dict(data, source="case.yaml"), [1000.0])
     assert err.value.problems[0].key_path == "controller.loops[0].gain"
+
+
+def test_a_stiffness_to_mass_ratio_that_overflows_is_the_rigs_problem(tmp_path, capsys):
+    from rotorsim.cli import main
+
+    data = avc_rig_dict()
+    for key in ("actuators", "sensors", "controller"):
+        del data[key]
+    data["bearings"][0]["housing"] = {"mass": 1e-300, "kxx": 1e12, "kyy": 1e12}
+    path = tmp_path / "tiny_housing.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["modes", str(path), "--speed-rpm", "0"]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}: (model)" in err and "K / M overflow" in err      # named by file, no traceback

@@ -71,6 +71,13 @@ def _refuse_non_finite(mats: GlobalMatrices, rig) -> None:
     """Every number of a rig is checked finite, but sums and products of them can still
     overflow (two 1e308 stiffnesses on one DOF); say so as an input problem."""
     bad = [name for name in ("M", "K", "C", "G", "Kc") if not np.all(np.isfinite(getattr(mats, name)))]
+    if not bad:
+        # every analysis works with M^-1 K: a DOF whose stiffness-to-mass ratio overflows
+        # (a housing of 1e-300 kg on a 1e12 N/m spring) breaks them all
+        with np.errstate(all="ignore"):
+            ratio = np.abs(mats.K[mats.bw]) / mats.M[mats.bw]
+        if not np.all(np.isfinite(ratio)):
+            bad = ["K / M"]
     if bad:
         raise InputError([Problem("(model)", rig.name,
                                   f"numbers whose system matrices are finite in double precision "

@@ -56,7 +56,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except InputError as err:
-        report_input_error(err)
+        # problems found in a model (not in the file's text) carry no source: they are the rig's
+        rig = getattr(args, "rig", None)
+        report_input_error(err.with_source(rig) if isinstance(rig, str) else err)
         return EXIT_INPUT
     except KeyboardInterrupt:
         print("rotorsim: interrupted", file=sys.stderr)

@@ -147,12 +147,12 @@ def check_shaft(ck: Checker, data: dict, materials, declared):
 def _finite_section(le: float, od: float, inner: float, mat: Material) -> bool:
     """An element's stiffness and mass representable: 1e300 passes as a finite number."""
     try:
+        area = math.pi * (od ** 2 - inner ** 2) / 4.0
         EI = mat.E * math.pi * (od ** 4 - inner ** 4) / 64.0
-        rhoA = mat.rho * math.pi * (od ** 2 - inner ** 2) / 4.0
-        k, m = EI / le ** 3, rhoA * le
+        k, m = EI / le ** 3, mat.rho * area * le
         # and k / m: its square root is the element's frequency scale, which the
         # first-order system (M^-1 K) carries
-        values = (EI, rhoA, k, m, mat.G * rhoA / mat.rho / le, k / m, m / k)
+        values = (EI, area, k, m, mat.G * area / le, k / m, m / k)
     except (OverflowError, ZeroDivisionError):
         return False
     return all(math.isfinite(v) and v > 0.0 for v in values)
