@@ -135,7 +135,8 @@ def test_demonstration_rig_loses_stability_above_its_first_critical():
     assert len(res.unstable_ranges) == 1
     lo, hi = res.unstable_ranges[0]
     assert critical < lo < 12000.0 and hi == 12000.0
-    assert lo == pytest.approx(4750.0, abs=100.0)          # as the rig file states
+    # not an independent number: it keeps the rig file's own comment ("unstable from 4750") true
+    assert lo == pytest.approx(4750.0, abs=100.0)
     data["shaft"][0]["damping"] = {"internal": 0.0}
     assert rotorsim.stability(rig_from_dict(data, source="<no internal>"), speeds).stable
 
