@@ -114,15 +114,32 @@ def test_light_housing_accepted_is_right(tmp_path):
     assert np.max(backward_error(M, D, K, st.mats.bw, ms.eigenvalues, ms.shapes)) < RESIDUAL_LIMIT
 
 
-def test_residual_check_refuses_wrong_modes(tmp_path, monkeypatch):
-    """With the a-priori rule lifted, the eigen residual still refuses a 1e-20 kg housing
-    (whose dense modes had negative damping ratios) instead of returning them."""
+def test_light_housing_modes_reach_the_massless_limit_with_the_rule_lifted(tmp_path, monkeypatch):
+    """With the a-priori rule lifted, a 1e-20 kg housing (whose companion-matrix modes had
+    negative damping ratios) gives the modes of the massless limit: the dense solve is
+    shift-inverted, so the low modes keep their relative accuracy next to a 1e20 spread.
+    Reference: the same rig with 1e-8 kg, whose housing mode is far above the first four."""
     import rotorsim.plant.conditioning as cond
     monkeypatch.setattr(cond, "MASS_SPREAD", 1e320)
-    rig = _rig(tmp_path, "housing_example.yaml", r"housing: \{mass: 2.5,", "housing: {mass: 1e-20,")
+    light = rotorsim.modes(rotorsim.build(_rig(tmp_path, "housing_example.yaml", r"housing: \{mass: 2.5,",
+                                                "housing: {mass: 1e-20,")), 3000.0, count=4)
+    ref = rotorsim.modes(rotorsim.build(_rig(tmp_path, "housing_example.yaml", r"housing: \{mass: 2.5,",
+                                              "housing: {mass: 1e-8,")), 3000.0, count=4)
+    np.testing.assert_allclose(light.frequency_hz, ref.frequency_hz, rtol=1e-7)
+    np.testing.assert_allclose(light.damping_ratio, ref.damping_ratio, rtol=1e-5)
+    assert np.all(light.damping_ratio > 0)
+
+
+def test_residual_check_refuses_wrong_modes(tmp_path, monkeypatch):
+    """Eigenpairs that do not solve the model (here: eigenvalues moved by 0.1 %, as round-off
+    of a model beyond double precision moves them) are refused naming the rig, never returned."""
+    import rotorsim.analysis.eigen as eigen
+    solve = eigen._dense_modes
+    monkeypatch.setattr(eigen, "_dense_modes", lambda *a, **k: (lambda lv: (lv[0] * 1.001, lv[1]))(solve(*a, **k)))
+    rig = _rig(tmp_path, "housing_example.yaml", r"housing: \{mass: 2.5,", "housing: {mass: 2.5,")
     plant = rotorsim.build(rig)
     with pytest.raises(InputError) as err:
-        rotorsim.modes(plant, 3000.0, count=4)
+        rotorsim.modes(plant, 3000.0, count=4, method="dense")
     assert "residual" in str(err.value) and str(rig.source) in str(err.value)
 
 

@@ -14,6 +14,7 @@ from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator
 
 from ..fe.assembly import RPM, GlobalMatrices
 from ..fe.banded import BandLU, band_to_sparse
+from .growth import damping_ratios
 
 # Free DOFs up to which a dense eig of everything is used.  Measured on the
 # benchmark rotor (benchmarks/): shift-invert ARPACK is already faster from about
@@ -53,16 +54,13 @@ class ModeSet:
 
     @property
     def damping_ratio(self) -> np.ndarray:
-        return _clean(-self.eigenvalues.real / np.abs(self.eigenvalues))
+        # the growth rule's round-off reading (analysis/growth.py): an undamped mode from
+        # ARPACK (tol 1e-12) carries a real part of ~1e-12 |lambda|, which is 0
+        return damping_ratios(self.eigenvalues)
 
     @property
     def log_dec(self) -> np.ndarray:
-        return _clean(-2 * np.pi * self.eigenvalues.real / self.eigenvalues.imag)
-
-
-def _clean(values: np.ndarray, tol: float = 1e-12) -> np.ndarray:
-    """Round-off of an undamped system (|value| ~ 1e-16) reads as exactly 0."""
-    return np.where(np.abs(values) < tol, 0.0, values)
+        return np.where(self.damping_ratio == 0.0, 0.0, -2 * np.pi * self.eigenvalues.real / self.eigenvalues.imag)
 
 
 def system_at(mats: GlobalMatrices, speed_rpm: float):
@@ -71,18 +69,33 @@ def system_at(mats: GlobalMatrices, speed_rpm: float):
     return mats.mass_at(speed_rpm), C + speed_rpm * RPM * mats.G, K
 
 
-def _dense_modes(M, D, K, bw):
-    from ..plant.state_space import _mass_solver
+def _dense_modes(M, D, K, bw, sigma=0.0):
+    """Every mode, from the dense shift-inverted pencil ``mu = 1 / (lambda - sigma)``.
 
-    Md, Dd, Kd = (band_to_sparse(a, bw).toarray() for a in (M, D, K))
-    n = Md.shape[0]
-    solve = _mass_solver(Md)        # Cholesky, or LU where an element makes M unsymmetric
+    Inverted, the lowest modes are the largest ``mu`` and come out with relative
+    accuracy; the plain companion matrix ``M^-1 K`` of a stiff model (a short, stiff
+    shaft next to soft bearings: |lambda| spanning 1e6) gives them only to
+    eps * ||A|| / |lambda| (1e-5 in a damping ratio), and differently on each BLAS.
+    """
+    n = M.shape[1]
+    try:
+        lu = BandLU(K + sigma * D + sigma**2 * M, bw)
+    except np.linalg.LinAlgError:
+        # singular stiffness (a free-free rotor): shift off the rigid-body modes
+        scale = np.sqrt(np.max(np.abs(K[bw])) / np.max(np.abs(M[bw])))
+        return _dense_modes(M, D, K, bw, sigma=-1e-3 * scale)
+    Md, Dd = (band_to_sparse(a, bw).toarray() for a in (M, D))
+    # z = (c, a): (lambda - sigma) c = a ... the same operator as the sparse solve's
     A = np.zeros((2 * n, 2 * n))
-    A[:n, n:] = np.eye(n)
-    A[n:, :n] = -solve(Kd)
-    A[n:, n:] = -solve(Dd)
-    lam, vec = sla.eig(A)
-    return lam, vec[:n]
+    A[:n, :n] = -lu.solve(Dd + sigma * Md)
+    A[:n, n:] = -lu.solve(Md)
+    A[n:, :n] = np.eye(n) + sigma * A[:n, :n]
+    A[n:, n:] = sigma * A[:n, n:]
+    mu, vec = sla.eig(A)
+    with np.errstate(divide="ignore"):
+        lam = sigma + 1.0 / mu
+    finite = np.isfinite(lam)
+    return lam[finite], vec[:n, finite]
 
 
 def _sparse_modes(M, D, K, bw, count, sigma=0.0):
@@ -268,8 +281,12 @@ def _split_degenerate(lam, shapes, xdofs, ydofs, rtol=1e-6):
             Q = V[xdofs] - 1j * V[ydofs]
             F = P.conj().T @ P
             B = Q.conj().T @ Q
-            w, c = sla.eigh(F, F + B)
-            shapes[:, i:i + 2] = V @ c  # ascending forward fraction: backward, forward
+            s = np.linalg.svd(V, compute_uv=False)
+            if s[1] > 1e-8 * s[0]:
+                w, c = sla.eigh(F, F + B)
+                shapes[:, i:i + 2] = V @ c  # ascending forward fraction: backward, forward
+            # else a defective pair (an unsymmetric bearing mass couples x and y as a Jordan
+            # block): one shape, returned twice, with nothing to split
             i += 2
         else:
             i += 1
