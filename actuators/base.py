@@ -74,17 +74,26 @@ def _wrap_transfer(method):
 def _wrap_state_space(method):
     @functools.wraps(method)
     def state_space(self):
-        try:
-            ss = method(self)
-        except InputError:
-            raise
-        except Exception as err:  # StateSpace refuses non-finite matrices with ValueError
-            raise _plugin_problem(self, f"{type(err).__name__}: {err}",
-                                  "a finite state-space realization") from err
-        if not isinstance(ss, StateSpace):
-            raise _plugin_problem(self, repr(ss)[:120], "a state_space() that returns a StateSpace")
-        return ss
+        # a model is fixed once made (from_params): its realization is made and checked
+        # once, not at every validation, budget and build step of every study case
+        memo = getattr(self, "__dict__", {}).setdefault("_state_space_memo", {})
+        if method not in memo:
+            memo[method] = _checked_state_space(self, method)
+        return memo[method]
     return state_space
+
+
+def _checked_state_space(self, method):
+    try:
+        ss = method(self)
+    except InputError:
+        raise
+    except Exception as err:  # StateSpace refuses non-finite matrices with ValueError
+        raise _plugin_problem(self, f"{type(err).__name__}: {err}",
+                              "a finite state-space realization") from err
+    if not isinstance(ss, StateSpace):
+        raise _plugin_problem(self, repr(ss)[:120], "a state_space() that returns a StateSpace")
+    return ss
 
 
 def _share_poles(a: np.ndarray, b: np.ndarray, rtol: float = 1e-8) -> bool:

@@ -46,3 +46,17 @@ def damping_ratios(lam) -> np.ndarray:
 
 def any_growing(lam) -> bool:
     return bool(np.any(growing(lam)))
+
+
+def growth_excess(lam) -> float:
+    """How far the fastest-growing pole is past the rule, in 1/s: > 0 exactly when
+    :func:`any_growing`.  Continuous in the poles, so an onset can be found as its root."""
+    lam = np.asarray(lam, complex).reshape(-1)
+    if not lam.size:
+        return -np.inf
+    mag = np.abs(lam)
+    floor = FLOOR * float(np.max(mag))
+    excess = lam.real - RELATIVE * mag
+    near_zero = mag < 100.0 * floor
+    excess[near_zero] = np.minimum(excess[near_zero], lam.real[near_zero] - floor)
+    return float(np.max(excess))

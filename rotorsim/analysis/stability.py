@@ -13,7 +13,7 @@ from ..plant.digital import sampled_poles
 from ..plant.state_space import first_order
 from ..results_repr import short_repr
 from .eigen import system_at
-from .growth import any_growing, damping_ratios
+from .growth import any_growing, damping_ratios, growth_excess
 from .reduction import reduce_rotor
 
 FULL_LIMIT = 400   # free DOFs up to which the full model is used
@@ -128,17 +128,17 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
         reduced = reduced_rotor(plant, n_modes or 30)
     speeds = np.asarray(speeds_rpm, float)
     f, z, mr = (np.zeros(speeds.size) for _ in range(3))
-    unstable = []
+    excess = np.zeros(speeds.size)
     for k, s in enumerate(speeds):
         lam = plant_poles(plant, s, reduced)
         zeta = damping_ratios(lam)
-        unstable.append(any_growing(lam))
+        excess[k] = growth_excess(lam)
         band = np.ones(lam.size, bool) if max_frequency_hz is None else \
             np.abs(lam.imag) <= 2 * np.pi * max_frequency_hz
         j = int(np.flatnonzero(band)[np.argmin(zeta[band])]) if np.any(band) else int(np.argmin(zeta))
         f[k], z[k], mr[k] = abs(lam[j].imag) / (2 * np.pi), zeta[j], np.max(lam.real)
     return StabilityResult(speed_rpm=speeds, frequency_hz=f, damping_ratio=z, max_real_part=mr,
-                           unstable_ranges=refine_ranges(plant, speeds, unstable, reduced), avc=plant.closed,
+                           unstable_ranges=refine_ranges(plant, speeds, excess, reduced), avc=plant.closed,
                            model="full" if reduced is None else f"reduced ({reduced.size} coordinates)",
                            rig_name=plant.name, has_controller=plant.controller is not None)
 
@@ -148,27 +148,51 @@ def is_unstable(plant, speed_rpm: float, reduced=None) -> bool:
     return any_growing(plant_poles(plant, speed_rpm, reduced))
 
 
-def refine_ranges(plant, speeds, unstable, reduced=None, tol_rpm: float = 0.1) -> list:
-    """Unstable speed ranges with each end inside the grid bisected to ``tol_rpm``:
+def refine_ranges(plant, speeds, excess, reduced=None, tol_rpm: float = 0.1) -> list:
+    """Unstable speed ranges with each end inside the grid found to ``tol_rpm``:
     ``(onset, end)``, the onset the lowest speed found unstable, the end the highest
-    (within ``tol_rpm`` of the true boundaries); an end at the grid's edge stays there."""
+    (within ``tol_rpm`` of the true boundaries); an end at the grid's edge stays there.
+    ``excess``: :func:`~rotorsim.analysis.growth.growth_excess` at each speed (> 0: unstable)."""
     speeds = np.asarray(speeds, float)
-    flags = np.asarray(unstable, bool)
+    excess = np.asarray(excess, float)
     out = []
-    for a, b in runs_where(np.arange(speeds.size), flags):
+    for a, b in runs_where(np.arange(speeds.size), excess > 0):
         a, b = int(a), int(b)
-        lo = speeds[a] if a == 0 else _boundary(plant, speeds[a - 1], speeds[a], reduced, tol_rpm)
-        hi = speeds[b] if b == speeds.size - 1 else _boundary(plant, speeds[b + 1], speeds[b], reduced, tol_rpm)
+        lo = speeds[a] if a == 0 else _boundary(plant, (speeds[a - 1], excess[a - 1]), (speeds[a], excess[a]),
+                                                reduced, tol_rpm)
+        hi = speeds[b] if b == speeds.size - 1 else \
+            _boundary(plant, (speeds[b + 1], excess[b + 1]), (speeds[b], excess[b]), reduced, tol_rpm)
         out.append((float(lo), float(hi)))
     return out
 
 
-def _boundary(plant, stable_rpm, unstable_rpm, reduced, tol_rpm) -> float:
-    """Bisection between a stable and an unstable speed; returns the unstable side."""
-    s, u = float(stable_rpm), float(unstable_rpm)
+def _boundary(plant, stable, unstable, reduced, tol_rpm) -> float:
+    """The unstable end of a bracket ``(speed, excess)`` of a stable and an unstable speed,
+    within ``tol_rpm`` of the boundary.  A pole's real part is smooth in speed, so Brent's
+    method on the growth excess finds the crossing to tol/4 in a few eigen solutions
+    (bisection takes log2(step / tol), 13 for a 650 rpm step); the point tol/2 past it on
+    the unstable side is then checked (brentq keeps a sign change within tol/4 of its
+    root), and a bracket with more than one crossing there falls back to bisection, so
+    the answer is always a speed found unstable."""
+    from scipy.optimize import brentq
+    (s, fs), (u, fu) = (tuple(map(float, stable)), tuple(map(float, unstable)))
+
+    def excess(m):
+        return growth_excess(plant_poles(plant, m, reduced))
+
+    if abs(u - s) > tol_rpm and np.isfinite(fs) and np.isfinite(fu):
+        root = brentq(lambda m: (excess(m) if m not in (s, u) else (fs if m == s else fu)) or -1e-300,
+                      s, u, xtol=0.25 * tol_rpm)
+        past = root + 0.5 * tol_rpm * np.sign(u - s)
+        if (past - s) * (u - past) > 0:            # inside the bracket
+            # brentq keeps a sign change within tol/4 of its root: past it by tol/2 and
+            # unstable is within tol of a boundary
+            if excess(past) > 0:
+                return float(past)
+            s = past
     while abs(u - s) > tol_rpm:
         m = 0.5 * (s + u)
-        if is_unstable(plant, m, reduced):
+        if excess(m) > 0:
             u = m
         else:
             s = m
@@ -181,7 +205,7 @@ def unstable_ranges(plant, lo_rpm: float, hi_rpm: float, points: int = 61, n_mod
     if n_modes is not None or plant.n_free > FULL_LIMIT:
         reduced = reduced_rotor(plant, n_modes or 30)
     speeds = np.linspace(lo_rpm, hi_rpm, points)
-    return refine_ranges(plant, speeds, [is_unstable(plant, s, reduced) for s in speeds], reduced)
+    return refine_ranges(plant, speeds, [growth_excess(plant_poles(plant, s, reduced)) for s in speeds], reduced)
 
 
 def describe_ranges(ranges) -> str:

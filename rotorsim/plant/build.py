@@ -92,9 +92,23 @@ def build_structure(rig):
     return assemble_structure(layout_dofs(mesh, elements), elements, rig.name, rig.source)
 
 
-def build(rig, loop: str | None = None) -> Plant:
+def rotor_parts(rig) -> tuple:
+    """Everything of ``rig`` the structure, the imbalance and the reduced rotors are made
+    from: the shaft and its parts, and where sensors and actuators sit (they place nodes
+    and the reduction's static loads).  Not the controller, the sensors' gains or the
+    actuators' models: rigs that differ only there are the same rotor."""
+    return (rig.beam, rig.shaft, rig.disks, rig.bearings, rig.supports, rig.imbalance,
+            tuple(s.station for s in rig.sensors), tuple((a.station, a.direction) for a in rig.actuators))
+
+
+def build(rig, loop: str | None = None, reuse: Plant | None = None) -> Plant:
     """The :class:`Plant` of a validated rig (``loop``: ``open``, ``closed`` or None for
     closed when the rig has a controller).
+
+    ``reuse``: a plant built before; when its rig had the same :func:`rotor_parts`, its
+    structure and what queries derived from it (the reduced rotors) are taken as they
+    are instead of being made again (a study's cases that vary only a controller or an
+    actuator are one rotor).
 
     Examples
     --------
@@ -105,9 +119,13 @@ def build(rig, loop: str | None = None) -> Plant:
     """
     if isinstance(rig, Plant):
         return rig if loop is None else rig.with_loop(loop)
-    structure = build_structure(rig)
+    parts = rotor_parts(rig)
+    if reuse is not None and reuse.rotor_parts == parts:
+        structure, derived = reuse.structure, reuse.derived
+    else:
+        structure, derived = build_structure(rig), {}
+        refuse_imbalance(structure.mats, structure.layout, structure.free, rig.imbalance, rig.source)
     layout = structure.layout
-    refuse_imbalance(structure.mats, layout, structure.free, rig.imbalance, rig.source)
     problems = []
 
     def row(station, direction, name, key_path):
@@ -140,5 +158,5 @@ def build(rig, loop: str | None = None) -> Plant:
                   imbalance_positions=tuple(sorted({u.x for u in rig.imbalance})),
                   actuators=tuple(actuators), sensors=tuple(sensors), sensor_probes=tuple(probes),
                   sensor_stations=tuple(s.station for s in rig.sensors),
-                  controller=controller, bearings=bearings)
+                  controller=controller, bearings=bearings, derived=derived, rotor_parts=parts)
     return plant.with_loop(loop) if loop is not None else plant.with_avc(None)

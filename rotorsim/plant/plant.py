@@ -34,6 +34,9 @@ class Plant:
     # what queries derive from the plant and may reuse (the reduced rotor): the same for
     # either loop, so with_loop shares it
     derived: dict = field(default_factory=dict, repr=False, compare=False)
+    # what of the rig made the structure and `derived` (build.rotor_parts): a plant of a
+    # rig with equal parts is the same rotor, whatever its controller and actuator models
+    rotor_parts: tuple = field(default=(), repr=False, compare=False)
 
     # -- the switch ---------------------------------------------------------------------------
     @property

@@ -3,6 +3,8 @@ controller is in ``validate_controller``) and of the ``analysis`` defaults.
 """
 from __future__ import annotations
 
+import json
+
 import numpy as np
 
 from ..budget import MAX_SPEED_RPM
@@ -147,6 +149,32 @@ def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
     params, allowed = split_allow_unstable(ck, cls, params, join(path, "params"))
     if allowed is None:
         return None
+    key = _model_key(cls, params, allowed)
+    if key is not None and key in _MODELS:
+        return _MODELS[key]
+    model = _new_model(ck, cls, kind, params, allowed, path)
+    if model is not None and key is not None:
+        if len(_MODELS) >= MODEL_MEMO_SIZE:
+            _MODELS.pop(next(iter(_MODELS)))
+        _MODELS[key] = model
+    return model
+
+
+#: models made and checked in this process, by (class, parameters): a study's cases
+#: rebuild their rig with the same actuators, which need not be made and checked again
+_MODELS: dict = {}
+MODEL_MEMO_SIZE = 64
+
+
+def _model_key(cls, params: dict, allowed):
+    try:
+        return cls, json.dumps(params, sort_keys=True, allow_nan=True), repr(allowed)
+    except (TypeError, ValueError):     # parameters JSON cannot spell: made every time
+        return None
+
+
+def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
+    """A plug-in's model made from its parameters and checked, or ``None`` after recording why."""
     try:
         model = cls.from_params(params, key_path=join(path, "params"))
     except InputError as err:

@@ -39,6 +39,9 @@ class CaseContext:
 
 
 _WARNINGS_LOCK = threading.Lock()
+# the plant of this process's last case: the next case with the same rotor (a controller
+# or actuator varied) takes its structure and reduced rotors (plant.build's ``reuse``)
+_LAST_PLANT: dict = {}
 
 def prefixes(compute) -> list[str]:
     """Column prefix of each compute: its analysis, numbered from the second of a kind."""
@@ -143,7 +146,9 @@ def run_case(context: CaseContext, index: int, values: dict) -> dict:
         # (an in-process Dask cluster) take turns, so each row gets its own warnings
         with _WARNINGS_LOCK, warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            plant = rotorsim.build(rig_from_dict(context.base, context.source, overrides=values))
+            plant = rotorsim.build(rig_from_dict(context.base, context.source, overrides=values),
+                                   reuse=_LAST_PLANT.get("plant"))
+            _LAST_PLANT["plant"] = plant
             for c, prefix in zip(context.compute, prefixes(context.compute)):
                 row.update(compute_on(plant, c, prefix))
         row["status"] = "ok"
