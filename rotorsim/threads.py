@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import os
+import threading
 from contextlib import contextmanager
 
 #: variables through which a user sets BLAS threads; any one set (non-empty) is respected
@@ -40,13 +41,22 @@ def blas_limited():
     Only BLAS libraries already loaded are limited; the wrapped analyses load numpy
     and scipy before they are called.
     """
-    if user_chose_threads():
+    if user_chose_threads() or getattr(_inside, "depth", 0):
+        # nested (an analysis called by a study case or another analysis): already one
+        # thread, and threadpoolctl's scan of the loaded libraries costs ~3 ms a call
         yield
         return
     from threadpoolctl import threadpool_limits
 
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
+    _inside.depth = 1
+    try:
+        with threadpool_limits(limits=1, user_api="blas"):
+            yield
+    finally:
+        _inside.depth = 0
+
+
+_inside = threading.local()
 
 
 def one_blas_thread(func):

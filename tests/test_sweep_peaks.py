@@ -139,3 +139,29 @@ def test_cli_json_has_peaks_and_no_refine_warns(tmp_path, capsys):
     out = capsys.readouterr()
     assert "narrower than the grid step 20 rpm" in out.err
     assert len(json.loads(out.out)["speed_rpm"]) == 101
+
+
+def test_a_studys_amplification_factor_column_is_the_sdof_half_power_af(tmp_path):
+    """The study column ``sweep.S.amplification_factor`` (issue 12 item 2) per case of a
+    damping scan of the single-mode rotor, against the closed-form SDOF curve's."""
+    import yaml
+    from rotorsim.study import study_from_dict
+    rig = jeffcott(0.05)
+    data = {"name": "single mode", "materials": {"steel": STEEL},
+            "shaft": [{"length": 0.4, "od": 0.2, "material": "steel", "elements": 4}],
+            "disks": [{"name": "d", "x": 0.2, "mass": DISK, "Ip": 0.5, "Id": 0.3}],
+            "bearings": [{"name": b.name, "x": b.x, "kxx": K_B, "kyy": K_B, "cxx": 1.0, "cyy": 1.0}
+                         for b in rig.bearings],
+            "imbalance": [{"x": 0.2, "amount": U}]}
+    (tmp_path / "one.yaml").write_text(yaml.safe_dump(data))
+    zetas = [0.02, 0.08]
+    cs = [z * np.sqrt(2 * K_B * MASS) for z in zetas]
+    n = WN / RPM
+    spec = study_from_dict({"rig": "one.yaml", "combine": "paired",
+                            "vary": [{"key": f"bearings[{i}].{c}", "values": cs} for i in (0, 1) for c in ("cxx", "cyy")],
+                            "compute": [{"analysis": "sweep", "from_rpm": 0.2 * n, "to_rpm": 3 * n, "points": 141,
+                                         "at": [0.2]}]}, "scan.yaml", base=tmp_path)
+    rows = rotorsim.study(spec).rows
+    for z, row in zip(zetas, rows):
+        assert row["status"] == "ok"
+        assert row["sweep.x_0.2_x.amplification_factor"] == pytest.approx(sdof_half_power_af(z), rel=2e-3)

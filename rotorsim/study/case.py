@@ -8,8 +8,9 @@ rig's refusal of a value, a singular solve) and its results are empty.
 Columns (``analysis.STATION.quantity_unit``; a second compute of the same analysis
 is ``sweep_2.``...):
 
-* sweep: ``sweep.S.peak_amplitude_m``, ``sweep.S.peak_speed_rpm`` per station S
-  (the rig's sensors, then ``x_X_x``/``x_X_y`` per ``at`` position);
+* sweep: ``sweep.S.peak_amplitude_m``, ``sweep.S.peak_speed_rpm``,
+  ``sweep.S.amplification_factor`` (half-power, of the highest peak) per station S (the
+  rig's sensors, then ``x_X_x``/``x_X_y`` per ``at`` position);
 * stability: ``stability.least_damping_ratio``, ``stability.least_damped_speed_rpm``,
   ``stability.least_damped_frequency_hz``, ``stability.stable``,
   ``stability.unstable_ranges_rpm``;
@@ -64,31 +65,23 @@ def stability_band_hz(c) -> float:
 
 def _sweep_columns(prefix, result) -> dict:
     out = {}
-    for probe, r in zip(result.probes, result.readings.T):
+    for i, (probe, r) in enumerate(zip(result.probes, result.readings.T)):
         amp = np.abs(r)
         k = int(np.argmax(amp))
         out[f"{prefix}.{slug(probe.name)}.peak_amplitude_m"] = float(amp[k])
         out[f"{prefix}.{slug(probe.name)}.peak_speed_rpm"] = float(result.speed_rpm[k])
-        out.update(amplification_columns(prefix, probe, result))
+        out[f"{prefix}.{slug(probe.name)}.amplification_factor"] = highest_peak_af(result.peaks_of(i))
     return out
 
 
-def amplification_columns(prefix, probe, result) -> dict:
-    """HOOK (issue 11): ``PREFIX.S.amplification_factor`` from the peaks module once it lands.
-
-    Issue 11's peaks analysis (half-power amplification factor per peak) is not on
-    main yet; when ``rotorsim.analysis.peaks`` exists its result is used here, and
-    until then no column is made (an invented number would be worse than none).
-    """
-    try:
-        from ..analysis import peaks  # noqa: F401  (not yet on main)
-    except ImportError:
-        return {}
-    fn = getattr(peaks, "amplification_factor", None)
-    if fn is None:
-        return {}
-    r = result.station(probe.name)
-    return {f"{prefix}.{slug(probe.name)}.amplification_factor": float(fn(result.speed_rpm, np.abs(r)))}
+def highest_peak_af(peaks) -> float | None:
+    """The half-power amplification factor of a curve's highest peak (analysis/peaks.py);
+    None (an empty cell, never NaN) when the curve has no peak inside the range or does not
+    fall to 0.707 of it on both sides."""
+    if not peaks:
+        return None
+    af = max(peaks, key=lambda p: p.amplitude).amplification_factor
+    return None if af is None else float(af)
 
 
 def _stability_columns(prefix, result) -> dict:
