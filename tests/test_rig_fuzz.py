@@ -283,10 +283,13 @@ def test_denormals_and_filters_are_blamed_on_their_own_keys():
     assert "subnormal" in _refused_at(data)["controller.A[0][0]"]
 
 
-def test_a_large_speed_table_checks_fast(tmp_path, capsys):
-    import time
-
+def test_a_large_speed_table_checks_fast(tmp_path, capsys, monkeypatch):
+    """``check`` of a 10,000-point table looks the table up a handful of times, not per
+    breakpoint (it took 19 s when each breakpoint re-converted the table, and 12 s more
+    when the passivity check evaluated every coefficient at every breakpoint one by one);
+    counted, not timed: the machine is shared."""
     from rotorsim.cli import main
+    from rotorsim.rig import types
 
     data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
     n = 10000
@@ -294,9 +297,11 @@ def test_a_large_speed_table_checks_fast(tmp_path, capsys):
                                   "value": [1e6 + i for i in range(n)]}
     path = tmp_path / "table.yaml"
     path.write_text(yaml.safe_dump(data))
-    t0 = time.perf_counter()
+    calls, look_up = [], types.Coefficient.at
+    monkeypatch.setattr(types.Coefficient, "at", lambda self, s: calls.append(1) or look_up(self, s))
     assert main(["check", str(path)]) == 0
-    assert time.perf_counter() - t0 < 8          # was 19 s: each breakpoint re-converted the table
+    assert len(calls) < 200
+    monkeypatch.undo()
     rig = rotorsim.load_rig(path)
     k = rig.bearings[0].coefficient("kxx")
     assert k.at(2500.5) == pytest.approx(1e6 + 2500.5, rel=1e-15)   # linear between points

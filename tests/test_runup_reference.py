@@ -96,6 +96,7 @@ def _err(a, b):
     return float(np.max(np.abs(a - b)) / np.max(b))
 
 
+@pytest.mark.slow   # an LSODA integration of the full model: ~10 s quiet, 20 s loaded
 def test_runup_with_spin_acceleration_matches_full_reference():
     out, ref = _runs(*FAST, ("gyroscopic", "off"), ("gyroscopic",))
     run = out["gyroscopic"]

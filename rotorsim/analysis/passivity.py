@@ -36,8 +36,19 @@ def _speeds(plant, lo: float, hi: float) -> np.ndarray:
 
 
 def _psd(a: np.ndarray) -> bool:
-    sym = 0.5 * (a + a.T)
-    return bool(np.all(np.linalg.eigvalsh(sym) >= -1e-12 * max(np.max(np.abs(sym)), 1e-300)))
+    """Every (2 x 2) matrix of the stack ``a`` (n, 2, 2) has a positive semi-definite symmetric part."""
+    sym = 0.5 * (a + np.swapaxes(a, -1, -2))
+    scale = np.maximum(np.max(np.abs(sym), axis=(-2, -1)), 1e-300)
+    return bool(np.all(np.linalg.eigvalsh(sym) >= -1e-12 * scale[:, None]))
+
+
+def _stack(coefficient, prefix: str, speeds: np.ndarray) -> np.ndarray:
+    """The (n, 2, 2) matrices ``[[pxx, pxy], [pyx, pyy]]`` of a block at every speed."""
+    out = np.empty((speeds.size, 2, 2))
+    for i, a in enumerate("xy"):
+        for j, b in enumerate("xy"):
+            out[:, i, j] = coefficient(f"{prefix}{a}{b}").at(speeds)
+    return out
 
 
 def passive_rotor(plant, speeds_rpm) -> bool:
@@ -58,14 +69,11 @@ def passive_rotor(plant, speeds_rpm) -> bool:
     if not plant.mats.mass_symmetric():
         return False
     speeds = np.asarray(speeds_rpm, float)
-    for s in _speeds(plant, float(speeds.min()), float(speeds.max())):
-        for coefficient in _blocks(plant):
-            k = np.array([[coefficient("kxx").at(s), coefficient("kxy").at(s)],
-                          [coefficient("kyx").at(s), coefficient("kyy").at(s)]])
-            c = np.array([[coefficient("cxx").at(s), coefficient("cxy").at(s)],
-                          [coefficient("cyx").at(s), coefficient("cyy").at(s)]])
-            m = np.array([[coefficient("mxx").at(s), coefficient("mxy").at(s)],
-                          [coefficient("myx").at(s), coefficient("myy").at(s)]])
-            if abs(k[0, 1] - k[1, 0]) > 1e-12 * np.max(np.abs(k)) or not _psd(k) or not _psd(c) or not _psd(m):
-                return False
+    points = _speeds(plant, float(speeds.min()), float(speeds.max()))
+    for coefficient in _blocks(plant):
+        k = _stack(coefficient, "k", points)
+        cross = np.abs(k[:, 0, 1] - k[:, 1, 0]) > 1e-12 * np.max(np.abs(k), axis=(1, 2))
+        if np.any(cross) or not _psd(k) or not _psd(_stack(coefficient, "c", points)) or \
+                not _psd(_stack(coefficient, "m", points)):
+            return False
     return True
