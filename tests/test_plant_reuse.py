@@ -55,3 +55,20 @@ def test_a_gain_study_assembles_its_rotor_once(monkeypatch):
     result = rotorsim.study(spec)
     # one for the study's budget check of the base rig, one shared by the six cases
     assert result.n_ok == 6 and len(made) == 2
+
+
+def test_a_sweep_judged_by_the_cases_stability_compute_skips_its_own_check():
+    """An unstable case (negative derivative gain): with a stability compute over the sweep's
+    range the row says so in its stability columns and the sweep's advisory check is not
+    repeated; a sweep alone still warns."""
+    def one(compute):
+        spec = study_from_dict({"rig": AVC.name, "vary": [{"key": "controller.kd", "values": [-0.01]}],
+                                "compute": compute}, "unstable.yaml", base=AVC.parent)
+        (row,) = rotorsim.study(spec).rows
+        return row
+    sweep = {"analysis": "sweep", "from_rpm": 0, "to_rpm": 12000, "points": 41}
+    alone = one([sweep])
+    judged = one([sweep, {"analysis": "stability", "from_rpm": 0, "to_rpm": 12000, "points": 5}])
+    assert "unstable" in alone["warnings"] and "unstable" not in judged["warnings"]
+    assert judged["stability.stable"] is False and judged["stability.unstable_ranges_rpm"] == [[0.0, 12000.0]]
+    assert judged["sweep.disk_x.peak_amplitude_m"] == alone["sweep.disk_x.peak_amplitude_m"]

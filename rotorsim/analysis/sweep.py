@@ -242,7 +242,8 @@ def _solver(plant, probes):
     return at
 
 
-def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True) -> SweepResult:
+def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
+          check_stability: bool = True) -> SweepResult:
     """Steady-state imbalance response at every node, sensor and ``at`` position.
 
     ``avc`` True closes the loops (a controller needed), False leaves the actuators
@@ -255,6 +256,10 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True) 
     peak's amplitude and speed are within 0.1 % (:mod:`rotorsim.analysis.peaks`); the
     result lists them (``added_speeds_rpm``).  ``refine=False`` keeps the grid and warns
     where a peak is narrower than its step.
+
+    ``check_stability`` (default) warns when the plant is unstable at speeds of the range
+    (an advisory check on the reduced rotor at 13 speeds); False leaves it to a caller
+    that judges stability itself (a study that also computes ``stability``).
 
     Examples
     --------
@@ -292,7 +297,8 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True) 
     s_all, nx, ny, readings, cmd, fb, motion = (np.concatenate(parts) for parts in zip(*chunks))
     order = np.argsort(s_all, kind="stable")
     s_all, nx, ny, readings, cmd, fb, motion = (a[order] for a in (s_all, nx, ny, readings, cmd, fb, motion))
-    _warn_if_unstable(plant, speeds)
+    if check_stability:
+        _warn_if_unstable(plant, speeds)
     common = dict(speed_rpm=s_all, node_positions=layout.mesh.node_x, node_x=nx, node_y=ny, probes=probes,
                   readings=readings, rig_name=plant.name, added_speeds_rpm=np.array(sorted(curves.added)),
                   peaks=peaks, refined=refine, bearing_names=plant.bearing_names, bearing_forces=fb)

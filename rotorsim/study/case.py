@@ -111,12 +111,23 @@ def _modes_columns(prefix, result, count) -> dict:
     return out
 
 
-def compute_on(plant, c, prefix: str) -> dict:
-    """One compute's result columns for a built plant (the single-run analysis, unchanged)."""
+def judged_elsewhere(c, compute) -> bool:
+    """A sweep whose speeds a stability compute of the same loop covers: that compute is
+    the verdict, and the sweep's own advisory check (13 reduced-model eigen solutions)
+    would repeat it."""
+    lo, hi = float(c.params["from_rpm"]), float(c.params["to_rpm"])
+    return any(o.analysis == "stability" and o.params["avc"] == c.params["avc"] and
+               float(o.params["from_rpm"]) <= lo and float(o.params["to_rpm"]) >= hi for o in compute)
+
+
+def compute_on(plant, c, prefix: str, judged: bool = False) -> dict:
+    """One compute's result columns for a built plant (the single-run analysis, unchanged;
+    ``judged``: a sweep's stability is judged by another compute of the case)."""
     import rotorsim
     p = c.params
     if c.analysis == "sweep":
-        return _sweep_columns(prefix, rotorsim.sweep(plant, speeds(c), at=p["at"], avc=p["avc"]))
+        return _sweep_columns(prefix, rotorsim.sweep(plant, speeds(c), at=p["at"], avc=p["avc"],
+                                                     check_stability=not judged))
     if c.analysis == "stability":
         return _stability_columns(prefix, rotorsim.stability(plant, speeds(c), avc=p["avc"], n_modes=p["modes"],
                                                              max_frequency_hz=stability_band_hz(c)))
@@ -143,7 +154,8 @@ def run_case(context: CaseContext, index: int, values: dict) -> dict:
                                    reuse=_LAST_PLANT.get("plant"))
             _LAST_PLANT["plant"] = plant
             for c, prefix in zip(context.compute, prefixes(context.compute)):
-                row.update(compute_on(plant, c, prefix))
+                judged = c.analysis == "sweep" and judged_elsewhere(c, context.compute)
+                row.update(compute_on(plant, c, prefix, judged))
         row["status"] = "ok"
     except InputError as err:
         row["status"] = "refused: " + "; ".join(p.message() for p in err.problems)
