@@ -1,6 +1,6 @@
 """``rotorsim tune TUNE.yaml [--out DIR] [--set KEY=VALUE] [--workers N | --scheduler tcp://HOST:PORT]``,
 or in one line: ``rotorsim tune RIG --vary controller.kp 0 10 --vary controller.kd 0 0.05
---minimize peak[:STATION] --subject-to "least_damping>=0.02"``."""
+--minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``."""
 from __future__ import annotations
 
 from .common import (add_budget_options, add_set_option, check_out_folder, points, positive_int, print_text,
@@ -20,13 +20,23 @@ def add_parser(sub) -> None:
                         "default station: the rig's first sensor)")
     p.add_argument("--subject-to", action="append", default=[], metavar="RULE",
                    help='with --vary: COLUMN>=NUMBER or COLUMN<=NUMBER, e.g. "least_damping>=0.02" '
-                        "(the least damping ratio of stability over the rig's speed range); repeatable")
+                        "(the least damping ratio of stability over the rig's speed range), "
+                        '"sensitivity_peak<=3" (the largest peak of the sensitivity over speed), '
+                        '"gain_margin>=6" (dB), "phase_margin>=30" (deg), "delay_margin>=1e-4" (s): '
+                        "the worst over the loops and speeds of rotorsim margins; repeatable")
     p.add_argument("--seed", type=int, default=0, help="with --vary: the search's seed")
+    for flag, what in (("popsize", "differential evolution's population per tuned key"),
+                       ("maxiter", "differential evolution's generations"),
+                       ("refine", "the most evaluations of the local refinement after it (0: none)")):
+        p.add_argument(f"--{flag}", type=int, default=None, metavar="N",
+                       help=f"with --vary: {what} (default: a tune file's, docs/study.md)")
     p.add_argument("--from-rpm", type=speed_rpm, default=None,
-                   help="with --vary: the speed range of the sweep and stability (default: the rig's analysis.sweep)")
+                   help="with --vary: the speed range of the sweep, stability and margins (default: the rig's "
+                        "analysis.sweep)")
     p.add_argument("--to-rpm", type=speed_rpm, default=None, help="with --vary: see --from-rpm")
     p.add_argument("--points", type=points, default=None,
-                   help="with --vary: sweep speeds (default: the rig's analysis.sweep; stability uses at most 25)")
+                   help="with --vary: sweep speeds (default: the rig's analysis.sweep; stability and "
+                        "margins use at most 25)")
     p.add_argument("--out", metavar="DIR", default=None,
                    help="folder for tune.json, tune.csv (every evaluation), best.yaml (the rig snippet), tune.png")
     p.add_argument("--engine", choices=("local", "processes", "dask"), default=None,
@@ -69,7 +79,14 @@ def run(args) -> int:
 
 
 SHORT = {"least_damping": "stability.least_damping_ratio",
-         "least_damped_speed": "stability.least_damped_speed_rpm"}
+         "least_damped_speed": "stability.least_damped_speed_rpm",
+         "sensitivity_peak": "margins.sensitivity_peak",
+         "gain_margin": "margins.gain_margin_db",
+         "phase_margin": "margins.phase_margin_deg",
+         "delay_margin": "margins.delay_margin_s"}
+#: the most speeds of the stability and margins computes the flags spell (each speed of a
+#: margins compute is a 401-frequency search: the sweep's points would be many times a sweep)
+MOST_SPEEDS = 25
 
 
 def _column(name: str, rig_path: str) -> str:
@@ -101,8 +118,9 @@ def _flag_tune(args):
         m = re.match(r"^\s*([^<>=\s]+)\s*(>=|<=)\s*(.+?)\s*$", rule)
         rules.append(f"{_column(m.group(1), args.tune)}{m.group(2)}{m.group(3)}" if m else rule)
     for key, column in [("--minimize", minimize), *(("--subject-to", r) for r in rules)]:
-        if not column.startswith(("sweep.", "stability.")):
-            raise refuse(key, column, "a sweep.* or stability.* result column, peak[:STATION] or least_damping "
+        if not column.startswith(("sweep.", "stability.", "margins.")):
+            raise refuse(key, column, "a sweep.*, stability.* or margins.* result column, peak[:STATION], "
+                         "least_damping, sensitivity_peak, gain_margin, phase_margin or delay_margin "
                          "(a tune file can compute run-ups and modes too)")
     used = " ".join([minimize, *rules])
     from .. import load_rig
@@ -112,9 +130,12 @@ def _flag_tune(args):
     n = args.points if args.points is not None else block.get("points", 201)
     if lo is None or hi is None:
         raise refuse("--from-rpm", lo, "a speed range (--from-rpm, --to-rpm, or the rig's analysis.sweep)")
-    sizes = {"sweep": int(n), "stability": min(int(n), 25)}
+    sizes = {"sweep": int(n), "stability": min(int(n), MOST_SPEEDS), "margins": min(int(n), MOST_SPEEDS)}
     compute = [{"analysis": a, "from_rpm": lo, "to_rpm": hi, "points": sizes[a]}
-               for a in ("sweep", "stability") if f"{a}." in used]
+               for a in ("sweep", "stability", "margins") if f"{a}." in used]
     data = {"rig": os.path.abspath(args.tune), "seed": args.seed, "minimize": minimize, "subject_to": rules,
             "vary": [{"key": k, "from": lo, "to": hi} for k, lo, hi in args.vary], "compute": compute}
+    search = {k: getattr(args, k) for k in ("popsize", "maxiter", "refine") if getattr(args, k) is not None}
+    if search:     # checked as a tune file's search: (a bad value names search.KEY)
+        data["search"] = search
     return tune_from_dict(data, source="command line")

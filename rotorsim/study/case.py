@@ -14,7 +14,11 @@ is ``sweep_2.``...):
   ``stability.least_damped_frequency_hz``, ``stability.stable``,
   ``stability.unstable_ranges_rpm``;
 * runup: ``runup.S.peak_envelope_m``, ``runup.S.peak_speed_rpm`` per station;
-* modes: ``modes.N.frequency_hz``, ``modes.N.damping_ratio`` for N = 1..count.
+* modes: ``modes.N.frequency_hz``, ``modes.N.damping_ratio`` for N = 1..count;
+* margins (the worst over every loop and speed, :func:`_margins_columns`):
+  ``margins.sensitivity_peak`` (with ``_hz``, ``_speed_rpm``), ``margins.sensitivity_zone``,
+  ``margins.loop_sensitivity_peak``, ``margins.gain_margin_db``, ``margins.phase_margin_deg``,
+  ``margins.delay_margin_s`` (each with ``_speed_rpm``; empty when no loop crosses: infinite).
 """
 from __future__ import annotations
 
@@ -115,6 +119,42 @@ def _modes_columns(prefix, result, count) -> dict:
     return out
 
 
+def _margins_columns(prefix, result) -> dict:
+    """The worst margins over every loop and speed of a :class:`~rotorsim.analysis.margins.MarginsResult`.
+
+    ``sensitivity_peak``: the largest peak over speed of the largest singular value of
+    the input sensitivity S (the MIMO peak; for one loop, max |S|), where and at which
+    speed, and its ISO 14839-3 zone; ``loop_sensitivity_peak``: the largest peak of any
+    one loop's |S_i| (<= the MIMO peak: a diagonal entry is bounded by sigma_max).
+    ``gain_margin_db``: the smallest |gain margin| (the gain change, up or down, that
+    destabilises: a negative margin of ``rotorsim margins`` is a decrease);
+    ``phase_margin_deg`` and ``delay_margin_s``: the smallest.  A margin no loop has at
+    any speed (no crossover) is infinite: the column is empty (None), as in
+    ``rotorsim margins --json``, and a constraint on it is met (spec.constraint_number).
+    """
+    from ..analysis.margins import zone
+    s = result.speed_rpm
+    k = int(np.argmax(result.sensitivity_peak_mimo))
+    peak = float(result.sensitivity_peak_mimo[k])
+    out = {f"{prefix}.sensitivity_peak": peak,
+           f"{prefix}.sensitivity_peak_hz": float(result.sensitivity_peak_mimo_hz[k]),
+           f"{prefix}.sensitivity_peak_speed_rpm": float(s[k]),
+           f"{prefix}.sensitivity_zone": zone(peak),
+           f"{prefix}.loop_sensitivity_peak": max((float(np.max(lp.sensitivity_peak)) for lp in result.loops),
+                                                  default=None)}
+    for column, values in (("gain_margin", [np.abs(lp.gain_margin_db) for lp in result.loops]),
+                           ("phase_margin", [lp.phase_margin_deg for lp in result.loops]),
+                           ("delay_margin", [lp.delay_margin_s for lp in result.loops])):
+        unit = {"gain_margin": "db", "phase_margin": "deg", "delay_margin": "s"}[column]
+        values = np.reshape(values, (-1, s.size))          # (loop, speed); no crossing is inf
+        worst, at = None, None
+        if np.any(np.isfinite(values)):
+            _, j = np.unravel_index(np.argmin(values), values.shape)
+            worst, at = float(np.min(values)), float(s[j])
+        out[f"{prefix}.{column}_{unit}"], out[f"{prefix}.{column}_speed_rpm"] = worst, at
+    return out
+
+
 def compute_on(plant, c, prefix: str) -> dict:
     """One compute's result columns for a built plant (the single-run analysis, unchanged)."""
     import rotorsim
@@ -129,6 +169,11 @@ def compute_on(plant, c, prefix: str) -> dict:
                                                      float(p["duration_s"]), avc=p["avc"], n_modes=p["modes"]))
     if c.analysis == "modes":
         return _modes_columns(prefix, rotorsim.modes(plant, float(p["speed_rpm"]), count=p["count"]), p["count"])
+    if c.analysis == "margins":
+        rpm = [float(p["speed_rpm"])] if p["speed_rpm"] is not None else speeds(c)
+        return _margins_columns(prefix, rotorsim.margins(plant, rpm, freq_hz=np.geomspace(p["from_hz"], p["to_hz"],
+                                                                                         p["freq_points"]),
+                                                         delay_s=float(p["delay_s"])))
     raise ValueError(c.analysis)
 
 

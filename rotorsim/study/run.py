@@ -10,7 +10,7 @@ from .case import CaseContext
 from .engines import batches, dask_workers, default_workers, run_dask, run_local, run_processes
 from .result import StudyResult
 from .sampling import case_count, cases
-from .spec import MAX_CASES, ENGINES, StudySpec, load_study
+from .spec import MAX_CASES, ENGINES, StudySpec, constraint_number, load_study
 from .table import Journal, fingerprint
 
 
@@ -25,6 +25,9 @@ def case_estimate(plant, compute) -> budget.Estimate:
             parts.append(budget.stability_estimate(plant, p["points"], p["modes"]))
         elif c.analysis == "runup":
             parts.append(budget.runup_estimate(plant, p["from_rpm"], p["to_rpm"], p["duration_s"], p["modes"]))
+        elif c.analysis == "margins":     # as rotorsim.margins checks itself: the grid and its refinements
+            n = 1 if p["speed_rpm"] is not None else p["points"]
+            parts.append(budget.sweep_estimate(plant, n * (p["freq_points"] + 200)))
         else:
             parts.append(budget.campbell_estimate(plant, 1, p["count"]))
     return budget.Estimate(max((e.memory_bytes for e in parts), default=0.0), sum(e.seconds for e in parts),
@@ -51,7 +54,7 @@ def _best(rows, best):
         value = r.get(best.minimize)
         if r.get("status") != "ok" or not isinstance(value, (int, float)):
             continue
-        fine = all(isinstance(r.get(c), (int, float)) and (r[c] >= b if op == ">=" else r[c] <= b)
+        fine = all((v := constraint_number(r, c)) is not None and (v >= b if op == ">=" else v <= b)
                    for c, op, b in best.subject_to)
         if fine and (pick is None or value < rows[pick][best.minimize]):
             pick = i

@@ -44,7 +44,11 @@ ANALYSES = {
                   "max_frequency_hz": "default"},
     "runup": {"from_rpm": None, "to_rpm": None, "duration_s": None, "avc": "default", "modes": 20},
     "modes": {"speed_rpm": None, "count": 6},
+    # speed_rpm or the range from_rpm/to_rpm/points; the log frequency grid of rotorsim margins
+    "margins": {"speed_rpm": "or the range", "from_rpm": "or speed_rpm", "to_rpm": "or speed_rpm",
+                "points": "or speed_rpm", "from_hz": 1.0, "to_hz": 1.0e4, "freq_points": 401, "delay_s": 0.0},
 }
+ANALYSIS_LIST = "{analysis: " + "|".join(ANALYSES) + ", ...}"
 MAX_CASES = 10_000_000   # before any budget: an expanded list of cases is held in memory
 MAX_STUDY_BYTES = 1 * 2 ** 20
 
@@ -151,7 +155,7 @@ def study_from_dict(data, source: str = "<study>", base: Path | None = None) -> 
             ck.add(join(item("vary", i), "key"), k, "a key path varied once (it is varied before)")
     compute = tuple(c for c in (_compute(ck, entry, item("compute", i))
                                 for i, entry in enumerate(ck.sequence(data, "compute", "", "a list of analyses "
-                                                                      "({analysis: sweep|stability|runup|modes, ...})",
+                                                                      f"({ANALYSIS_LIST})",
                                                                       required=True) or [])) if c is not None)
     has_dist = any(v.distribution for v in vary)
     if has_dist and samples is None:
@@ -229,12 +233,14 @@ def _vary(ck: Checker, entry, path: str) -> Vary | None:
 
 
 def _compute(ck: Checker, entry, path: str) -> Compute | None:
-    entry = ck.mapping(entry, path, "an analysis: {analysis: sweep|stability|runup|modes, ...}")
+    entry = ck.mapping(entry, path, "an analysis: " + ANALYSIS_LIST)
     if entry is None:
         return None
     name = ck.text(entry, "analysis", path, choices=tuple(ANALYSES))
     if name is None:
         return None
+    if name == "margins":
+        return _margins_compute(ck, entry, path)
     spec = ANALYSES[name]
     ck.keys(entry, path, ("analysis", *spec))
     before = len(ck.problems)
@@ -268,6 +274,34 @@ def _compute(ck: Checker, entry, path: str) -> Compute | None:
     return None if len(ck.problems) > before else Compute(name, params)
 
 
+def _margins_compute(ck: Checker, entry: dict, path: str) -> Compute | None:
+    """``{analysis: margins, speed_rpm: S}`` or ``from_rpm/to_rpm/points``, and the frequency grid."""
+    ck.keys(entry, path, ("analysis", *ANALYSES["margins"]))
+    before = len(ck.problems)
+    ranged = [k for k in ("from_rpm", "to_rpm", "points") if k in entry]
+    params = {"speed_rpm": None, "from_rpm": None, "to_rpm": None, "points": None}
+    if "speed_rpm" in entry and ranged:
+        ck.add(join(path, ranged[0]), entry[ranged[0]], "no speed range beside speed_rpm (one speed, or "
+               "from_rpm/to_rpm/points without speed_rpm)")
+    elif "speed_rpm" in entry:
+        params["speed_rpm"] = ck.number(entry, "speed_rpm", path, ge=0.0)
+    elif not ranged:
+        ck.add(join(path, "speed_rpm"), MISSING, "a speed >= 0 rpm, or the range from_rpm/to_rpm/points")
+    else:
+        params["from_rpm"] = ck.number(entry, "from_rpm", path, ge=0.0)
+        params["to_rpm"] = ck.number(entry, "to_rpm", path, ge=0.0)
+        params["points"] = ck.integer(entry, "points", path, ge=2, le=MAX_CASES)
+        if None not in (params["from_rpm"], params["to_rpm"]) and not params["to_rpm"] > params["from_rpm"]:
+            ck.add(join(path, "to_rpm"), params["to_rpm"], f"a speed above from_rpm ({params['from_rpm']:g})")
+    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0)
+    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0)
+    params["freq_points"] = ck.integer(entry, "freq_points", path, default=401, ge=3, le=MAX_CASES)
+    params["delay_s"] = ck.number(entry, "delay_s", path, default=0.0, ge=0.0)
+    if None not in (params["from_hz"], params["to_hz"]) and not params["to_hz"] > params["from_hz"]:
+        ck.add(join(path, "to_hz"), params["to_hz"], f"a frequency above from_hz ({params['from_hz']:g})")
+    return None if len(ck.problems) > before else Compute("margins", params)
+
+
 def _engine(ck: Checker, value) -> dict:
     if isinstance(value, str):
         value = {"type": value}
@@ -299,6 +333,30 @@ def _best(ck: Checker, value) -> Best | None:
         else:
             out.append(parsed)
     return None if minimize is None else Best(minimize, tuple(out))
+
+
+# a margin column is empty when no loop crosses at any speed: an infinite margin
+_MARGIN_COLUMN = re.compile(r"^margins(_[0-9]+)?\.(gain_margin_db|phase_margin_deg|delay_margin_s)$")
+
+
+def constraint_number(row: dict, column: str) -> float | None:
+    """The value a constraint compares: the column's number in an ok row, +inf for an empty
+    margin column (no crossover: an infinite margin), else None (the case failed, or no number).
+
+    Examples
+    --------
+    >>> constraint_number({"status": "ok", "margins.phase_margin_deg": None}, "margins.phase_margin_deg")
+    inf
+    >>> constraint_number({"status": "failed: ...", "margins.phase_margin_deg": None}, "margins.phase_margin_deg")
+    """
+    if row.get("status") != "ok":
+        return None
+    value = row.get(column)
+    if value is None and column in row and _MARGIN_COLUMN.match(column):
+        return float("inf")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value:
+        return None
+    return float(value)
 
 
 def parse_constraint(rule):

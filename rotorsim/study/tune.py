@@ -9,11 +9,16 @@ Dask cluster: :class:`Evaluator`), and the objective and constraints of a member
 columns of its row.  Constraints are scipy's (Deb's feasibility rules: a feasible
 member beats an infeasible one, two infeasible ones compare by violation); a case
 that fails (a refused value, a singular solve) is infeasible by a constraint of its
-own, so it never becomes the best.  The generator is seeded, and the rows do not
-depend on the engine, so one seed gives one answer on every engine.
+own, so it never becomes the best.  Then a local refinement (COBYQA, bounded and
+constrained, :mod:`rotorsim.study.tune_refine`) starts from the best feasible case
+found and runs at most ``search.refine`` more cases through the same engine; the
+answer is the best feasible case of all.  The generator is seeded, the refinement is
+deterministic and the rows do not depend on the engine, so one seed gives one answer
+on every engine.
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 
@@ -26,7 +31,9 @@ from .case import CaseContext
 from .engines import batches, default_workers
 from .result import StudyResult
 from .run import case_estimate
+from .spec import constraint_number
 from .tune_engine import Evaluator
+from .tune_refine import refine
 from .tune_spec import TuneSpec, load_tune
 
 #: a failed case's constraint value: far outside any bound
@@ -115,9 +122,25 @@ def _number(row, column):
     return float(v) if isinstance(v, (int, float)) and np.isfinite(v) else None
 
 
+def _best_feasible(rows, spec):
+    """The ok row with the least objective meeting every constraint as written, or None."""
+    pick, least = None, np.inf
+    for r in rows:
+        v = _number(r, spec.minimize)
+        if v is None or not v < least:
+            continue
+        if all((c := constraint_number(r, col)) is not None and (c >= b if op == ">=" else c <= b)
+               for col, op, b in spec.subject_to):
+            pick, least = r, v
+    return pick
+
+
 def most_evaluations(spec: TuneSpec) -> int:
-    """The most cases a search runs: the population (popsize x keys) in every generation and the first."""
-    return spec.search["popsize"] * len(spec.vary) * (spec.search["maxiter"] + 1)
+    """The most cases a search runs: the population in the first generation and every other, then
+    the refinement's.  scipy's population is popsize x keys, at least 5, and a Sobol' start
+    (``init="sobol"``) rounds it up to a power of 2."""
+    members = 2 ** math.ceil(math.log2(max(5, spec.search["popsize"] * len(spec.vary))))
+    return members * (spec.search["maxiter"] + 1) + spec.search["refine"]
 
 
 def check_tune_budget(spec: TuneSpec, plant, workers: int) -> budget.Estimate:
@@ -209,7 +232,7 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
             ok = r.get("status") == "ok" and _number(r, spec.minimize) is not None
             vals = [1.0 if ok else _FAILED]
             for c, op, b in spec.subject_to:
-                v = _number(r, c)
+                v = constraint_number(r, c)
                 vals.append(_FAILED if v is None else (v if op == ">=" else -v))
             out.append(vals)
         return np.array(out).T      # (M, S)
@@ -229,18 +252,26 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
             maxiter=spec.search["maxiter"], tol=spec.search["tol"], rng=spec.seed, polish=False, init="sobol",
             vectorized=True, updating="deferred", callback=callback,
             constraints=NonlinearConstraint(constraint_values, lower, np.inf))
+        generations = int(found.nit)
+        best = _best_feasible(rows, spec)
+        if best is not None:
+            refine(lambda pts: ensure(np.asarray(pts).T), _number, constraint_number, spec, [best[k] for k in keys],
+                   spec.search["refine"])
     finally:
         evaluator.close()
     seconds = time.perf_counter() - start
-    x = tuple(map(float, found.x))
-    row = seen[x] if x in seen else ensure(np.array(x))[0]
-    feasible = bool(np.all(constraint_values(np.array(x)).ravel() >= np.array(lower)))
+    row = _best_feasible(rows, spec)
+    feasible = row is not None
+    if row is None:        # nothing met the constraints: differential evolution's least violation
+        x = tuple(map(float, found.x))
+        row = seen[x] if x in seen else ensure(np.array(x))[0]
+    x = tuple(row[k] for k in keys)
     value = _number(row, spec.minimize) if feasible else None
     table = StudyResult(rows=rows, varied=keys, objective=spec.minimize, constraints=spec.subject_to,
                         best=rows.index(row) if feasible else None, source=spec.source, engine=engine,
                         seconds=seconds)
     return TuneResult(best=dict(zip(keys, x)), objective=spec.minimize, value=value, constraints=spec.subject_to,
-                      row=row, evaluations=len(rows), generations=int(found.nit), converged=bool(found.success),
+                      row=row, evaluations=len(rows), generations=generations, converged=bool(found.success),
                       table=table, engine=engine, seconds=seconds, source=spec.source)
 
 

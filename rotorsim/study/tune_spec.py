@@ -12,7 +12,7 @@ A tune file (docs/study.md, "Tuning")::
     minimize: sweep.disk_x.peak_amplitude_m
     subject_to: ["stability.least_damping_ratio>=0.002"]
     seed: 1
-    search: {popsize: 8, maxiter: 30, tol: 0.001}    # differential evolution
+    search: {popsize: 8, maxiter: 30, tol: 0.001, refine: 40}    # differential evolution, then COBYQA
     engine: local                         # local | processes | dask, as a study's
 
 ``compute``, ``engine`` and the constraint grammar are the study file's
@@ -28,11 +28,12 @@ from pathlib import Path
 from ..errors import MISSING, InputError
 from ..rig.overrides import PATH_RULE, parse_key_path
 from ..rig.validate import Checker, item, join
-from .spec import _compute, _engine, parse_constraint, read_spec_yaml
+from .spec import ANALYSIS_LIST, _compute, _engine, parse_constraint, read_spec_yaml
 
 TUNE_KEYS = ("rig", "vary", "compute", "minimize", "subject_to", "seed", "search", "engine")
-#: differential evolution's settings: default, least, most
-SEARCH = {"popsize": (8, 2, 200), "maxiter": (30, 1, 10_000), "tol": (1e-3, 0.0, 1.0)}
+#: the search's settings: default, least, most (differential evolution's popsize, maxiter
+#: and tol; refine: the most evaluations of the local refinement after it, 0 for none)
+SEARCH = {"popsize": (8, 2, 200), "maxiter": (30, 1, 10_000), "tol": (1e-3, 0.0, 1.0), "refine": (40, 0, 100_000)}
 
 
 @dataclass(frozen=True)
@@ -80,7 +81,7 @@ def tune_from_dict(data, source: str = "<tune>", base: Path | None = None) -> Tu
             ck.add(join(item("vary", i), "key"), k, "a key path tuned once (it is tuned before)")
     compute = tuple(c for c in (_compute(ck, e, item("compute", i))
                                 for i, e in enumerate(ck.sequence(data, "compute", "", "a list of analyses "
-                                                                  "({analysis: sweep|stability|runup|modes, ...})",
+                                                                  f"({ANALYSIS_LIST})",
                                                                   required=True) or [])) if c is not None)
     minimize = ck.text(data, "minimize", "", what="a result column, e.g. sweep.disk_x.peak_amplitude_m")
     rules = data.get("subject_to", [])
@@ -118,7 +119,8 @@ def _bound(ck: Checker, entry, path: str) -> Bound | None:
 
 
 def _search(ck: Checker, value) -> dict:
-    value = ck.mapping(value, "search", "{popsize: N, maxiter: N, tol: X} (differential evolution)")
+    value = ck.mapping(value, "search", "{popsize: N, maxiter: N, tol: X, refine: N} (differential evolution, "
+                                        "then a local refinement)")
     if value is None:
         return {k: v[0] for k, v in SEARCH.items()}
     ck.keys(value, "search", tuple(SEARCH))
