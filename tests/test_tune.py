@@ -84,6 +84,10 @@ def test_an_objective_that_is_no_column_is_refused_with_the_columns(small):
 
 @pytest.mark.slow
 def test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations(small):
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    from rotorsim.study.tune import most_evaluations, tune
     distributed = pytest.importorskip("dask.distributed")
     n = 41
     grid = rotorsim.study(study_from_dict({
@@ -95,20 +99,37 @@ def test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluat
     # the grid's best is inside the box, not on its edge (else the box, not the rig, decides)
     for k, (a, b) in BOX.items():
         assert a < best[k] < b and best[k] not in (grid.rows[0][k], grid.rows[-1][k])
-    # seed 1: of seeds 1..5, 1, 2 and 5 reach 1 % in these 160 evaluations, 3 stops at 1.6 % and 4
-    # at 15 % (a local basin): with a budget this small the search is not sure, and says so here
-    spec = tune_from_dict(tune_dict(popsize=8, maxiter=9, tol=0.0), "t.yaml", base=small)
-    local = rotorsim.tune(spec)
-    assert local.evaluations * 10 <= n * n
-    assert local.value <= 1.01 * best[OBJECTIVE]
-    assert local.row["stability.least_damping_ratio"] >= 2e-5
+    # ... and the least-damping bound, not the objective alone, holds it there: the grid's least
+    # objective over every stable-or-not case is lower (the constrained best is on the bound)
+    assert min(r[OBJECTIVE] for r in grid.rows if r["status"] == "ok") < 0.95 * best[OBJECTIVE]
+    # differential evolution (6 x 2 keys, rounded up to 16 members; 5 generations: 80 cases) then
+    # COBYQA (at most 40): at most 120 cases by construction, a 14th of the grid's 1681, for every
+    # seed.  Measured: seeds 1..9 all end at 0.9805-0.9807 of the grid's best (a grid point near
+    # the bound; the refinement finds the bound between grid lines) in 101-108 evaluations;
+    # differential evolution alone, in its 80, stopped 5 % to 31 % above it
+    specs = [tune_from_dict({**tune_dict(popsize=6, maxiter=4, tol=0.0, refine=40), "seed": seed}, "t.yaml",
+                            base=small) for seed in range(1, 6)]
+    assert all(most_evaluations(spec) * 10 <= n * n for spec in specs)
+    with ProcessPoolExecutor(max_workers=2, mp_context=get_context("spawn")) as pool:
+        found = list(pool.map(tune, specs))
+    step = {k: (b - a) / (n - 1) for k, (a, b) in BOX.items()}
+    for seed, res in zip(range(1, 6), found):
+        assert res.feasible and res.evaluations * 10 <= n * n, seed
+        assert res.value <= 1.01 * best[OBJECTIVE], (seed, res.value / best[OBJECTIVE])
+        assert res.row["stability.least_damping_ratio"] >= 2e-5
+        # the tuned best is inside the box too, a grid step or more from every edge
+        assert all(a + step[k] <= res.best[k] <= b - step[k] for k, (a, b) in BOX.items()), (seed, res.best)
+    # independent of the search's bookkeeping: the rig loaded with seed 1's best, one sweep
+    rig = rotorsim.load_rig(small / "small.yaml", overrides=found[0].best)
+    sweep = rotorsim.sweep(rig, np.linspace(0, 30000, 31))
+    assert np.max(np.abs(sweep.station("px"))) == pytest.approx(found[0].value, rel=1e-12)
     # worker processes (127.0.0.1): in-process workers are threads of this process, and
     # warnings.catch_warnings (case.run_case's warnings column) is process-wide, so threads
     # running cases at once swap their warnings between rows
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        on_dask = rotorsim.tune(spec, client=client)
-    assert on_dask.engine == "dask" and on_dask.best == local.best and on_dask.table.rows == local.table.rows
+        on_dask = rotorsim.tune(specs[0], client=client)
+    assert on_dask.engine == "dask" and on_dask.best == found[0].best and on_dask.table.rows == found[0].table.rows
 
 
 def test_a_search_beyond_the_work_budget_is_refused_at_maxiter(small):

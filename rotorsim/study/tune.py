@@ -45,7 +45,8 @@ class TuneResult:
     """The best rig values found, the objective and constraints there, and every evaluation.
 
     ``best`` maps each tuned key path to its value; ``row`` is that case's row;
-    ``evaluations`` is how many cases were run (each distinct candidate once);
+    ``evaluations`` is how many cases were run (each distinct candidate once), of which
+    ``refined`` by the local refinement after ``generations`` of differential evolution;
     ``table`` is a :class:`StudyResult` of all of them in the order they ran.
     """
     __repr__ = short_repr
@@ -62,6 +63,7 @@ class TuneResult:
     engine: str = "local"
     seconds: float = 0.0
     source: str = ""
+    refined: int = 0
 
     @property
     def feasible(self) -> bool:
@@ -73,6 +75,7 @@ class TuneResult:
                 "subject_to": [{"column": c, "op": op, "bound": b, "value": self.row.get(c)}
                                for c, op, b in self.constraints],
                 "evaluations": self.evaluations, "generations": self.generations, "converged": self.converged,
+                "refinement_evaluations": self.refined,
                 "engine": self.engine, "seconds": self.seconds}
 
     def csv_table(self):
@@ -105,8 +108,9 @@ class TuneResult:
 
     def summary(self) -> str:
         where = ", ".join(f"{k} = {v:.6g}" for k, v in self.best.items())
-        head = (f"{self.source}: {self.evaluations} evaluations in {self.generations} generations"
-                f" ({self.engine} engine, {self.seconds:.3g} s{', converged' if self.converged else ''})")
+        head = (f"{self.source}: {self.evaluations} evaluations ({self.generations} generations of differential"
+                f" evolution{', converged' if self.converged else ''}, then {self.refined} refining;"
+                f" {self.engine} engine, {self.seconds:.3g} s)")
         if not self.feasible:
             return head + f"\n  no evaluated case meets the constraints; least violation at {where}"
         lines = [head, f"  best: {where}", f"  {self.objective} = {self.value:.6g}"]
@@ -253,6 +257,7 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
             vectorized=True, updating="deferred", callback=callback,
             constraints=NonlinearConstraint(constraint_values, lower, np.inf))
         generations = int(found.nit)
+        searched = len(rows)
         best = _best_feasible(rows, spec)
         if best is not None:
             refine(lambda pts: ensure(np.asarray(pts).T), _number, constraint_number, spec, [best[k] for k in keys],
@@ -272,7 +277,7 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
                         seconds=seconds)
     return TuneResult(best=dict(zip(keys, x)), objective=spec.minimize, value=value, constraints=spec.subject_to,
                       row=row, evaluations=len(rows), generations=generations, converged=bool(found.success),
-                      table=table, engine=engine, seconds=seconds, source=spec.source)
+                      table=table, engine=engine, seconds=seconds, source=spec.source, refined=len(rows) - searched)
 
 
 def write_tune(result: TuneResult, out) -> list:
