@@ -136,3 +136,6 @@ def test_the_one_line_tune_with_a_sensitivity_peak_constraint_runs_end_to_end(sm
                                                             "--subject-to", "phase_margin>=30"]))
     assert spec.subject_to == (("margins.gain_margin_db", ">=", 6.0), ("margins.phase_margin_deg", ">=", 30.0))
     assert [c.analysis for c in spec.compute] == ["sweep", "margins"] and spec.compute[1].params["points"] == 7
+    # a bad search flag is refused naming the flag
+    assert main(argv[:8] + ["--popsize", "1"]) == 2
+    assert "--popsize: found 1" in capsys.readouterr().err

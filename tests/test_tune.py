@@ -104,7 +104,7 @@ def test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluat
     assert min(r[OBJECTIVE] for r in grid.rows if r["status"] == "ok") < 0.95 * best[OBJECTIVE]
     # differential evolution (6 x 2 keys, rounded up to 16 members; 5 generations: 80 cases) then
     # COBYQA (at most 40): at most 120 cases by construction, a 14th of the grid's 1681, for every
-    # seed.  Measured: seeds 1..9 all end at 0.9805-0.9807 of the grid's best (a grid point near
+    # seed.  Measured: seeds 1..10 all end at 0.9805-0.9807 of the grid's best (a grid point near
     # the bound; the refinement finds the bound between grid lines) in 101-108 evaluations;
     # differential evolution alone, in its 80, stopped 5 % to 31 % above it
     specs = [tune_from_dict({**tune_dict(popsize=6, maxiter=4, tol=0.0, refine=40), "seed": seed}, "t.yaml",

@@ -25,11 +25,12 @@ def add_parser(sub) -> None:
                         '"gain_margin>=6" (dB), "phase_margin>=30" (deg), "delay_margin>=1e-4" (s): '
                         "the worst over the loops and speeds of rotorsim margins; repeatable")
     p.add_argument("--seed", type=int, default=0, help="with --vary: the search's seed")
+    from ..study.tune_spec import SEARCH
     for flag, what in (("popsize", "differential evolution's population per tuned key"),
-                       ("maxiter", "differential evolution's generations"),
-                       ("refine", "the most evaluations of the local refinement after it (0: none)")):
+                       ("maxiter", "differential evolution's generations after the first"),
+                       ("refine", "the most evaluations of the local refinement after it, 0 for none")):
         p.add_argument(f"--{flag}", type=int, default=None, metavar="N",
-                       help=f"with --vary: {what} (default: a tune file's, docs/study.md)")
+                       help=f"with --vary: {what} (default {SEARCH[flag][0]}, as a tune file's search:)")
     p.add_argument("--from-rpm", type=speed_rpm, default=None,
                    help="with --vary: the speed range of the sweep, stability and margins (default: the rig's "
                         "analysis.sweep)")
@@ -109,6 +110,7 @@ def _flag_tune(args):
     import os
     import re
 
+    from ..errors import InputError
     from ..study.tune_spec import tune_from_dict
     if args.minimize is None:
         raise refuse("--minimize", None, "a result column or peak[:STATION] to minimize with --vary")
@@ -138,4 +140,9 @@ def _flag_tune(args):
     search = {k: getattr(args, k) for k in ("popsize", "maxiter", "refine") if getattr(args, k) is not None}
     if search:     # checked as a tune file's search: (a bad value names search.KEY)
         data["search"] = search
-    return tune_from_dict(data, source="command line")
+    try:
+        return tune_from_dict(data, source="command line")
+    except InputError as err:      # a search setting came from its flag: name the flag
+        from dataclasses import replace
+        raise InputError([replace(p, key_path="--" + p.key_path[len("search."):])
+                          if p.key_path.startswith("search.") else p for p in err.problems]) from None
