@@ -37,7 +37,7 @@ def tune_dict(**search):
 
 
 def test_the_cli_best_is_the_least_feasible_evaluation_and_a_single_run_gives_its_numbers(small, capsys):
-    (small / "t.yaml").write_text(yaml.safe_dump(tune_dict(popsize=2, maxiter=1)))
+    (small / "t.yaml").write_text(yaml.safe_dump(tune_dict(popsize=2, maxiter=1, refine=6)))
     out = small / "out"
     assert main(["tune", str(small / "t.yaml"), "--out", str(out), "--json",
                  "--set", "bearings[1].kxx=3.0e7"]) == 0
