@@ -112,9 +112,8 @@ class LinearPlant:
                           f"{self.speed_rpm:g} rpm ({self.loop})")
 
     def summary(self) -> str:
-        lam = self.poles()
-        from .growth import growing
-        unstable = int(np.sum(growing(lam)))
+        from .growth import judge
+        unstable = int(np.sum(judge(self.A)[1]))
         return "\n".join([
             f"{self.rig_name}: linear plant at {self.speed_rpm:g} rpm, loop {self.loop}, {self.model} model, "
             f"{self.n_states} states",

@@ -34,6 +34,7 @@ class ReducedRotor:
     n_modes: int
     M0: np.ndarray | None = None  # projected mass when it is not the identity (bearing mass)
     m_parts: list = None
+    roundoff: dict | None = None  # entrywise error bounds of the projections (_roundoff)
 
     @property
     def size(self) -> int:
@@ -48,12 +49,42 @@ class ReducedRotor:
             self.M0 + sum((c.at(speed_rpm) * P for c, P in self.m_parts or []), np.zeros_like(self.M0))
         return M, C + speed_rpm * RPM * self.G, K + speed_rpm * RPM * self.Kc
 
+    def data_error(self, speed_rpm: float, n_states: int) -> np.ndarray | None:
+        """Entrywise error bound of a first-order matrix built on this basis (``n_states``
+        states, the rotor's ``(eta, eta')`` first): the projections' round-off in the
+        velocity rows (:func:`rotorsim.analysis.growth.pole_errors`)."""
+        if self.roundoff is None:
+            return None
+        e, w, r = self.roundoff, abs(speed_rpm * RPM), self.size
+        dK = e["K"] + w * e["Kc"] + sum((abs(c.at(speed_rpm)) * P for c, P in e["k"]), np.zeros((r, r)))
+        dD = e["C"] + w * e["G"] + sum((abs(c.at(speed_rpm)) * P for c, P in e["c"]), np.zeros((r, r)))
+        if self.M0 is not None:
+            Minv = np.abs(np.linalg.inv(self.matrices_at(speed_rpm)[0]))
+            dK, dD = Minv @ dK, Minv @ dD
+        out = np.zeros((n_states, n_states))
+        out[r:2 * r, :r], out[r:2 * r, r:2 * r] = dK, dD
+        return out
 
-def _project_entries(entries, T):
+
+def _roundoff(m, T, k_parts_abs, c_parts_abs) -> dict:
+    """``eps |T|^T |X| |T|`` per projected matrix: the error bound of ``T^T X T`` in floating
+    point (each entry a sum of products of the full matrix's entries).  On a free-free rotor
+    the rigid-body block of ``T^T K T`` is all round-off, ~ eps max|lambda_full|^2: with it
+    the growth rule does not read those poles as growing."""
+    aT = np.abs(T)
+    eps = np.finfo(float).eps
+
+    def proj(band):
+        return eps * (aT.T @ (abs(band_to_sparse(band, m.bw)) @ aT))
+    return {"K": proj(m.K), "C": proj(m.C), "G": proj(m.G), "Kc": proj(m.Kc),
+            "k": [(c, eps * P) for c, P in k_parts_abs], "c": [(c, eps * P) for c, P in c_parts_abs]}
+
+
+def _project_entries(entries, T, absolute: bool = False):
     parts = {}
     for row, col, sign, w in zip(entries.rows, entries.cols, entries.signs, entries.which):
         parts.setdefault(int(w), np.zeros((T.shape[1],) * 2))
-        parts[int(w)] += sign * np.outer(T[row], T[col])
+        parts[int(w)] += np.outer(np.abs(T[row]), np.abs(T[col])) if absolute else sign * np.outer(T[row], T[col])
     return [(entries.coefficients[w], P) for w, P in parts.items()]
 
 
@@ -109,7 +140,9 @@ def reduce_rotor(rig, n_modes: int = 20, ref_speed_rpm: float = 0.0, force_patte
         M0 = T.T @ (band_to_sparse(m.M, m.bw) @ T)
         m_parts = _project_entries(m.m_speed, T)
     return ReducedRotor(T=T, K0=K0, C0=C0, G=G, Kc=Kc, k_parts=_project_entries(m.k_speed, T),
-                        c_parts=_project_entries(m.c_speed, T), n_modes=k, M0=M0, m_parts=m_parts)
+                        c_parts=_project_entries(m.c_speed, T), n_modes=k, M0=M0, m_parts=m_parts,
+                        roundoff=_roundoff(m, T, _project_entries(m.k_speed, T, True),
+                                           _project_entries(m.c_speed, T, True)))
 
 
 def reduced_modes(reduced: ReducedRotor, speed_rpm: float, count: int):

@@ -61,7 +61,8 @@ from ..fe.transient_kernels import trapezoid_block, trapezoid_block_numpy
 from ..plant import as_plant
 from ..plant.state_space import first_order
 from .drive_limits import limit_report, slew_per_step
-from .growth import any_growing
+from .growth import judge
+from .passivity import passive_rotor
 from .reduction import reduce_rotor
 from .runup_digital import SampleAndHold, held_loop_growth, held_steps_per_cycle, sampled_step
 from .runup_result import RunupResult, orbit_pairs
@@ -261,6 +262,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     unstable_at = []
     stop = None
     check_every = max(1, (len(cuts) - 1) // 25)
+    passive = not plant.actuators and passive_rotor(plant, [float(np.min(w)) / RPM, float(np.max(w)) / RPM])
     for b, (i0, i1) in enumerate(zip(cuts[:-1], cuts[1:])):
         wf = 0.5 * (w[i0:i1 + 1].min() + w[i0:i1 + 1].max())
         cl = build(wf)
@@ -281,13 +283,17 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         bad = _first_divergent(y[i0:i1 + 1], len(probes))
         if bad is not None:     # an unstable system: stop before the numbers overflow
             stop = i0 + bad
-            model_rate = float(np.max(np.linalg.eigvals(cl.A).real))
-            if model_rate > 0:
+            lam, grows = judge(cl.A, red.data_error(wf / RPM, N))
+            model_rate = float(np.max(lam.real))
+            if np.any(grows):
                 unstable_at.append(wf / RPM)
             break
-        # stability at constant speed (alpha = 0), as the stability analysis reports it
-        if b % check_every == 0 and (held_loop_growth(plant, red, wf / RPM) > 0 if hold is not None
-                                     else any_growing(np.linalg.eigvals(cl.A))):
+        # stability at constant speed (alpha = 0), by the rule the stability analysis uses
+        # (analysis/growth.py, with the reduced basis' round-off); a rotor check shows passive
+        # cannot go unstable
+        if b % check_every == 0 and not passive and (
+                held_loop_growth(plant, red, wf / RPM) > 0 if hold is not None
+                else np.any(judge(cl.A, red.data_error(wf / RPM, N))[1])):
             unstable_at.append(wf / RPM)
         if progress is not None:
             progress(i1 / n)

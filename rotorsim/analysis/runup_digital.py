@@ -35,11 +35,8 @@ def held_steps_per_cycle(plant, steps_per_cycle: int, top_rpm: float) -> int:
 def held_loop_growth(plant, reduced, speed_rpm: float) -> float:
     """Largest real part (1/s) of the sampled closed loop's poles at one speed: the run-up's
     plant runs open, so its own matrix says nothing about the loop's stability."""
-    from ..plant.digital import sampled_poles
-    M, D, K = reduced.matrices_at(speed_rpm)
-    from .growth import growing
-    s = sampled_poles(plant, M, D, K, reduced.T)
-    grows = growing(s)
+    from .stability import plant_growing
+    s, grows = plant_growing(plant, speed_rpm, reduced)
     return float(np.max(s.real[grows])) if np.any(grows) else 0.0
 
 

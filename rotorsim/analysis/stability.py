@@ -13,7 +13,7 @@ from ..plant.digital import sampled_poles
 from ..plant.state_space import first_order
 from ..results_repr import short_repr
 from .eigen import system_at
-from .growth import any_growing, damping_ratios
+from .growth import damping_ratios, judge, judge_sampled
 from .reduction import reduce_rotor
 
 FULL_LIMIT = 400   # free DOFs up to which the full model is used
@@ -37,6 +37,21 @@ def plant_poles(plant, speed_rpm, reduced=None) -> np.ndarray:
     if plant.closed and plant.controller.sampled:
         return sampled_poles(plant, M, D, K, basis)
     return first_order(plant, M, D, K, basis).poles()
+
+
+def plant_growing(plant, speed_rpm, reduced=None) -> tuple[np.ndarray, np.ndarray]:
+    """``(poles, growing mask)`` at one speed by the one rule (:func:`rotorsim.analysis.growth.judge`),
+    counting a reduced model's projection round-off (:meth:`ReducedRotor.data_error`)."""
+    if reduced is None:
+        M, D, K = (band_to_sparse(a, plant.mats.bw).toarray() for a in system_at(plant.mats, speed_rpm))
+        basis = None
+    else:
+        (M, D, K), basis = reduced.matrices_at(speed_rpm), reduced.T
+    if plant.closed and plant.controller.sampled:
+        from ..plant.digital import sampled_closed_loop
+        return judge_sampled(sampled_closed_loop(plant, M, D, K, basis)[0], plant.controller.sample_period)
+    A = first_order(plant, M, D, K, basis).A
+    return judge(A, None if reduced is None else reduced.data_error(speed_rpm, A.shape[0]))
 
 
 def least_stable_poles(plant, speeds_rpm, n_modes: int | None = None):
@@ -115,7 +130,8 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
 
     The full model is used up to ``FULL_LIMIT`` free DOFs, else (or when
     ``n_modes`` is given) the reduced rotor of :mod:`rotorsim.analysis.reduction`.
-    A pole counts as unstable when its real part exceeds 1e-9 of its magnitude.
+    A pole counts as unstable by the rule of :mod:`rotorsim.analysis.growth` (its real
+    part above 1e-9 of its magnitude and above its eigenvalue error bound).
     ``max_frequency_hz`` limits the least-damped search to poles up to that
     frequency (the shaft carries no structural damping, so its high modes are
     undamped and would otherwise always be "least damped"); instability is
@@ -130,9 +146,9 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
     f, z, mr = (np.zeros(speeds.size) for _ in range(3))
     unstable = []
     for k, s in enumerate(speeds):
-        lam = plant_poles(plant, s, reduced)
-        zeta = damping_ratios(lam)
-        unstable.append(any_growing(lam))
+        lam, grows = plant_growing(plant, s, reduced)
+        zeta = damping_ratios(lam, grows)
+        unstable.append(bool(np.any(grows)))
         band = np.ones(lam.size, bool) if max_frequency_hz is None else \
             np.abs(lam.imag) <= 2 * np.pi * max_frequency_hz
         j = int(np.flatnonzero(band)[np.argmin(zeta[band])]) if np.any(band) else int(np.argmin(zeta))
@@ -145,7 +161,7 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
 
 def is_unstable(plant, speed_rpm: float, reduced=None) -> bool:
     """A growing pole (:mod:`rotorsim.analysis.growth`, the rule of :func:`stability`)."""
-    return any_growing(plant_poles(plant, speed_rpm, reduced))
+    return bool(np.any(plant_growing(plant, speed_rpm, reduced)[1]))
 
 
 def refine_ranges(plant, speeds, unstable, reduced=None, tol_rpm: float = 0.1) -> list:

@@ -24,7 +24,6 @@ from ..plant.frequency import solve
 from ..plant.stations import Probe, shaft_probe
 from ..results_repr import short_repr
 from . import drive_limits
-from .growth import any_growing
 from .bearing_forces import bearing_dofs, transmitted_forces
 from .peaks import UNDAMPED, Curves, curve_peaks, damped_criticals, half_power, narrow_peaks, refine_peaks, seed_speeds
 
@@ -194,12 +193,13 @@ def _warn_if_unstable(plant, speeds, checks: int = 13):
     run-up, and the static corrections, :mod:`rotorsim.analysis.reduction`): a warning, cheap
     next to the sweep; ``rotorsim.stability`` gives the ranges from the full model."""
     from .passivity import passive_rotor
-    from .stability import least_stable_poles, unstable_subject
+    from .stability import plant_growing, reduced_rotor, unstable_subject
 
     if not plant.actuators and passive_rotor(plant, speeds):
         return
     grid = np.unique(np.linspace(speeds.min(), speeds.max(), min(checks, speeds.size)))
-    bad = [s for s, lam in zip(grid, least_stable_poles(plant, grid, n_modes=20)) if any_growing(lam)]
+    red = reduced_rotor(plant, 20)
+    bad = [s for s in grid if np.any(plant_growing(plant, s, red)[1])]
     if bad:
         warnings.warn(f"{unstable_subject(plant)} is unstable at {min(bad):.0f}..{max(bad):.0f} rpm of this "
                       "sweep (rotorsim stability gives the ranges): the steady state there is not reached",
