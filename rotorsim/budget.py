@@ -149,6 +149,8 @@ class ModelSize:
     actuators: int
     sensors: int = 0
     imbalances: int = 0
+    controller_states: int = 0     # the controller's own (part of control_states)
+    sampled: bool = False          # a digital controller (sample_rate_hz)
 
 
 def model_size(rig) -> ModelSize:
@@ -159,17 +161,22 @@ def model_size(rig) -> ModelSize:
         st = rig.structure
         ctrl = (rig.controller.n_states if rig.controller is not None else 0)
         ctrl += sum(b.realization.n_states for b in (*rig.sensors, *rig.actuators))
+        c = rig.controller
         return ModelSize(nodes=st.n_nodes, dofs=st.mats.n, half_band=st.mats.bw, control_states=ctrl,
                          actuators=len(rig.actuators), sensors=len(rig.sensors),
-                         imbalances=len(rig.imbalance_positions))
+                         imbalances=len(rig.imbalance_positions),
+                         controller_states=c.n_states if c is not None else 0,
+                         sampled=bool(c is not None and c.sampled))
     nodes = (sum(s.elements for s in rig.shaft) + 1 + len(rig.disks) + len(rig.bearings)
              + len(rig.supports) + len(rig.imbalance) + len(rig.sensors) + len(rig.actuators))
     housings = sum(b.housing is not None for b in rig.bearings)
     ctrl = _controller_states(rig) + sum(1 for s in rig.sensors if s.bandwidth_hz is not None)
     ctrl += sum(_actuator_order(a.model) for a in rig.actuators)
+    c = rig.controller
     return ModelSize(nodes=nodes, dofs=4 * nodes + 2 * housings, half_band=8 + 2 * min(housings, 1),
                      control_states=ctrl, actuators=len(rig.actuators), sensors=len(rig.sensors),
-                     imbalances=len(rig.imbalance))
+                     imbalances=len(rig.imbalance), controller_states=_controller_states(rig),
+                     sampled=bool(c is not None and c.params.get("sample_rate_hz")))
 
 
 def _controller_states(rig) -> int:
@@ -248,19 +255,38 @@ def runup_steps(start_rpm: float, stop_rpm: float, duration_s: float, steps_per_
     return max(duration_s * steps_per_cycle * f_max, 2000.0)
 
 
+# must match rotorsim/analysis/runup_split.py MIN_STATES
+SPLIT_MIN_STATES = 24
+
+
 def runup_estimate(rig, start_rpm: float, stop_rpm: float, duration_s: float, n_modes: int = 20,
                    steps_per_cycle: int = 64, n_at: int = 0) -> Estimate:
-    """A step is a matrix-vector product of the reduced closed loop; every step's outputs
-    and the speed profile (about 12 numbers per step) are held."""
+    """Every step's outputs and the speed profile (about 12 numbers per step) are held.
+
+    Time, in operations at ``FLOPS`` (coefficients measured on the NASA Lewis surrogate with
+    controllers of 2 to 300 states, 84 to 382 closed-loop states, tests/test_budget.py):
+    0.5 s of set-up; per step ``N^2`` (the dense kernel's products with the ``N x N``
+    transition matrix), or with a controller split off (:mod:`rotorsim.analysis.runup_split`:
+    ``n_c >= SPLIT_MIN_STATES`` continuous states) ``4 n_p^2 + 40 N`` on the plant's
+    ``n_p = N - n_c`` states; per 1 % speed band three closed loops built (``23 N^2`` each) and
+    ``1.5 N^3`` for the dense transition matrices (``1.5 n_p^3`` split); about 34 stability
+    checks of ``1.5 N^3`` (a dense eigenvalue solve).
+    """
     size = model_size(rig)
     steps = runup_steps(start_rpm, stop_rpm, duration_s, steps_per_cycle)
     order = 2 * (n_modes + size.actuators + size.imbalances) + size.control_states
+    n_c = size.controller_states if size.controller_states >= SPLIT_MIN_STATES and not size.sampled else 0
+    n_p = order - n_c
     outputs = size.sensors + 2 * n_at + size.actuators + 2 * size.imbalances
     memory = steps * (outputs + 12) * 8.0
-    # per step a product with the order x order transition matrix; per speed band
-    # (200 of 0.5 %) three closed loops built and two order x order solves
-    ops = steps * 4.0 * order ** 2 + 200 * 10.0 * order ** 3
-    return Estimate(memory, ops / FLOPS, f"a run-up of {steps:.3g} steps x {order} states")
+    top = max(abs(start_rpm), abs(stop_rpm), 1e-9)
+    bands = min(steps, math.ceil(abs(stop_rpm - start_rpm) / (0.01 * top)) + 1)
+    checks = math.ceil(bands / max(1, (bands - 1) // 25))
+    per_step = (4.0 * n_p ** 2 + 40.0 * order) if n_c else float(order) ** 2
+    per_band = 3 * 23.0 * order ** 2 + 1.5 * (n_p if n_c else order) ** 3
+    ops = steps * per_step + bands * per_band + checks * 1.5 * order ** 3
+    how = f", the controller's {n_c} split off" if n_c else ""
+    return Estimate(memory, 0.5 + ops / FLOPS, f"a run-up of {steps:.3g} steps x {order} states{how}")
 
 
 # -- checks the analyses and the command line call ------------------------------

@@ -57,7 +57,7 @@ from .. import budget
 from ..errors import InputError, Problem
 from ..fe.assembly import RPM
 from ..fe.banded import band_to_sparse
-from ..fe.transient_kernels import trapezoid_block, trapezoid_block_numpy
+from ..fe.transient_kernels import split_block, split_block_numpy, trapezoid_block, trapezoid_block_numpy
 from ..plant import as_plant
 from ..plant.state_space import first_order
 from .drive_limits import limit_report, slew_per_step
@@ -66,6 +66,7 @@ from .passivity import passive_rotor
 from .reduction import reduce_rotor
 from .runup_digital import SampleAndHold, held_loop_growth, held_steps_per_cycle, sampled_step
 from .runup_result import RunupResult, orbit_pairs
+from .runup_split import ControllerSplit
 from .stability import describe_ranges, unstable_ranges, unstable_subject
 from .sweep import response_probes
 
@@ -143,6 +144,20 @@ def _held_block(step, hold, x, x_prev, i0, i1, Phi, GB, GE, w, wf, GA, alpha, af
     return x, x_prev
 
 
+def _dense_block(step, hold, x, x_prev, i0, i1, Af, h, I, cl, Ad, E, w, wf, alpha, af, u, C_out, y, limit, slew,
+                 v, v_out):
+    """One speed band by the dense kernel: Phi and Gam of the frozen matrix ``Af``."""
+    L = I - 0.5 * h * Af
+    Phi = np.linalg.solve(L, I + 0.5 * h * Af)
+    Gam = np.linalg.solve(L, 0.5 * h * I)
+    if hold is not None:
+        return _held_block(step, hold, x, x_prev, i0, i1, Phi, Gam @ cl.B, Gam @ Ad, w, wf, Gam @ E,
+                           alpha, af, u, C_out, y, cl)
+    return step(x, x_prev, Phi, Gam @ cl.B, Gam @ Ad, w[i0:i1 + 1], wf, Gam @ E,
+                np.ascontiguousarray(alpha[i0:i1 + 1]), af, u[i0:i1 + 1], C_out,
+                y[i0:i1 + 1], cl.command_rows, Gam @ cl.command_inputs, limit, slew, v, v_out[i0:i1 + 1])
+
+
 def stroke_rows(plant, T) -> np.ndarray:
     """Each actuator's motion (its stroke) as a row over the reduced coordinates."""
     return np.array([a.motion @ T for a in plant.actuators]).reshape(len(plant.actuators), T.shape[1])
@@ -161,7 +176,7 @@ def _speed_profile(t, start_rpm, stop_rpm, duration_s, speed_rpm):
 
 def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool | None = None,
           speed_rpm=None, n_modes: int = 20, steps_per_cycle: int = 64, at=(), kernel: str = "numba",
-          progress=None, spin_acceleration: str = "gyroscopic") -> RunupResult:
+          progress=None, spin_acceleration: str = "gyroscopic", split: bool = True) -> RunupResult:
     """Time-integrate the reduced closed loop through a run-up.
 
     ``speed_rpm`` optionally replaces the linear ramp by any function of time
@@ -171,7 +186,9 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     watched at its imbalance positions.  Orbits (major semi-axis per revolution):
     each ``at`` position and each station a sensor pair reads in x and y.
     ``spin_acceleration`` chooses the alpha K_a term (module docstring):
-    ``gyroscopic`` (K_a = G, default), ``cardan`` or ``off``.
+    ``gyroscopic`` (K_a = G, default), ``cardan`` or ``off``.  A continuous controller of
+    many states is advanced split from the plant (:mod:`rotorsim.analysis.runup_split`,
+    the same recurrence at O(N) a step); ``split=False`` keeps the dense kernel.
 
     Returns
     -------
@@ -252,6 +269,10 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     cuts = np.r_[0, np.flatnonzero(np.diff(bins)) + 1, n]
     cuts = np.unique(cuts)
     step = trapezoid_block if kernel == "numba" else trapezoid_block_numpy
+    split_step = split_block if kernel == "numba" else split_block_numpy
+    cut = ControllerSplit.make(plant, cl0) if split and not sampled else None
+    if cut is not None:
+        C_split, n_p = cut.columns(C_out), cut.n_p
     slew = slew_per_step(plant, h) if plant.closed else -np.ones(na)
     v = np.zeros(na)                      # applied commands (drive_limits)
     v_out = np.zeros((n + 1, na))
@@ -270,16 +291,17 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         Ad = (build(wf + dw).A - build(wf - dw).A) / (2 * dw)
         af = float(np.mean(alpha[i0:i1 + 1]))   # exact for a ramp; the rest is carried explicitly
         Af = cl.A + af * E
-        L = I - 0.5 * h * Af
-        Phi = np.linalg.solve(L, I + 0.5 * h * Af)
-        Gam = np.linalg.solve(L, 0.5 * h * I)
-        if hold is not None:
-            x, x_prev = _held_block(step, hold, x, x_prev, i0, i1, Phi, Gam @ cl.B, Gam @ Ad, w, wf, Gam @ E,
-                                    alpha, af, u, C_out, y, cl)
+        if cut is not None and cut.explicit_on_plant(Ad, E, cl.B, cl.command_inputs):
+            xs, xs_prev = split_step(cut.to_split(x), cut.to_split(x_prev), n_p, *cut.block(Af, h),
+                                     np.ascontiguousarray(Ad[:n_p, :n_p]), w[i0:i1 + 1], wf,
+                                     np.ascontiguousarray(E[:n_p, :n_p]), np.ascontiguousarray(alpha[i0:i1 + 1]),
+                                     af, np.ascontiguousarray(cl.B[:n_p]), u[i0:i1 + 1], C_split, y[i0:i1 + 1],
+                                     cut.columns(cl.command_rows), np.ascontiguousarray(cl.command_inputs[:n_p]),
+                                     limit, slew, v, v_out[i0:i1 + 1], h)
+            x, x_prev = cut.from_split(xs), cut.from_split(xs_prev)
         else:
-            x, x_prev = step(x, x_prev, Phi, Gam @ cl.B, Gam @ Ad, w[i0:i1 + 1], wf, Gam @ E,
-                             np.ascontiguousarray(alpha[i0:i1 + 1]), af, u[i0:i1 + 1], C_out,
-                             y[i0:i1 + 1], cl.command_rows, Gam @ cl.command_inputs, limit, slew, v, v_out[i0:i1 + 1])
+            x, x_prev = _dense_block(step, hold, x, x_prev, i0, i1, Af, h, I, cl, Ad, E, w, wf, alpha, af, u, C_out,
+                                     y, limit, slew, v, v_out)
         bad = _first_divergent(y[i0:i1 + 1], len(probes))
         if bad is not None:     # an unstable system: stop before the numbers overflow
             stop = i0 + bad

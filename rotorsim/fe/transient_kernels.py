@@ -161,3 +161,162 @@ def trapezoid_block_numpy(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alp
         v_out[k + 1] = v
         y[k + 1] = C_out @ x
     return x, x_prev
+
+
+# -- the closed loop split at its controller (rotorsim/analysis/runup_split.py) ---------
+#
+# The same trapezoidal recurrence, written with one solve per step:
+#     L x+ = (I + h/2 A_f) x + h/2 e   <=>   x+ = 2 L^-1 (x + h/4 e) - x,   L = I - h/2 A_f,
+# e the explicit terms above (inputs, speed and alpha corrections, limit gaps).  With the
+# state split into the plant's ``n_p`` states and the controller's (in its real modal
+# coordinates, so L_cc = I - h/2 Lambda is block diagonal with 1x1 and 2x2 blocks) and the
+# couplings of rank <= the number of actuators / sensors, the solve is a Schur complement:
+#     w = L_cc^-1 r_c,  s_p = S^-1 (r_p - P1 (P2 w)),  s_c = w - W1 (Q2 s_p),
+# S = L_pp - L_pc L_cc^-1 L_cp, L_pc = P1 P2, L_cp = Q1 Q2, W1 = L_cc^-1 Q1: a step costs
+# O(n_p^2 + (n_a + n_s) N + n_c), not O(N^2).  The explicit terms act on the plant's
+# states only (the runup checks that before it takes this path).
+
+@njit(cache=True)
+def _block_solve(first, size, blocks, r, out):
+    """``out = L_cc^-1 r`` for L_cc^-1 stored as 1x1 / 2x2 diagonal blocks."""
+    for b in range(first.shape[0]):
+        j = first[b]
+        if size[b] == 1:
+            out[j] = blocks[b, 0, 0] * r[j]
+        else:
+            r0, r1 = r[j], r[j + 1]
+            out[j] = blocks[b, 0, 0] * r0 + blocks[b, 0, 1] * r1
+            out[j + 1] = blocks[b, 1, 0] * r0 + blocks[b, 1, 1] * r1
+
+
+@njit(cache=True)
+def split_block(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks, Ad, omega, omega_f, E, alpha,
+                alpha_f, B, u, C_out, y, U, Bc, limit, slew, v, v_out, h):
+    """Advance ``len(omega) - 1`` steps of the split closed loop (block comment above).
+
+    ``x``, ``x_prev`` (N,) in split coordinates; ``Ad``, ``E`` (n_p, n_p) the speed and alpha
+    derivatives of the plant block; ``B`` (n_p, m), ``Bc`` (n_p, n_a) the inputs' and the
+    limit gaps' columns; ``C_out``, ``U`` over the split state.  Other arguments and the
+    outputs as :func:`trapezoid_block`.  Returns the final state and the one before it.
+    """
+    n_steps = omega.shape[0] - 1
+    N = x.shape[0]
+    p = C_out.shape[0]
+    m = B.shape[1]
+    na = U.shape[0]
+    x = x.copy()
+    x_prev = x_prev.copy()
+    du0 = np.zeros(na)
+    du1 = np.zeros(na)
+    v_pred = np.zeros(na)
+    xe = np.empty(N)
+    r = np.empty(N)
+    w = np.zeros(N)
+    rp = np.empty(n_p)
+    varying = False
+    for k in range(omega.shape[0]):
+        if alpha[k] != alpha_f:
+            varying = True
+    for a in range(na):
+        c = 0.0
+        for i in range(N):
+            c += U[a, i] * x[i]
+        du0[a] = v[a] - c
+        v_out[0, a] = v[a]
+    for j in range(p):
+        acc = 0.0
+        for i in range(N):
+            acc += C_out[j, i] * x[i]
+        y[0, j] = acc
+    xp = np.ascontiguousarray(x_prev[:n_p])
+    prev = np.dot(Ad, xp)
+    prev_a = np.dot(E, xp) if varying else np.zeros(n_p)
+    q = 0.25 * h
+    for k in range(n_steps):
+        d0 = omega[k] - omega_f
+        d1 = omega[k + 1] - omega_f
+        for i in range(N):
+            xe[i] = 2.0 * x[i] - x_prev[i]
+        _limit_gap(U, xe, limit, slew, v, v_pred, du1)
+        xp = np.ascontiguousarray(x[:n_p])
+        g = np.dot(Ad, xp)
+        ga = np.dot(E, xp) if varying else prev_a
+        a0 = alpha[k] - alpha_f
+        a1 = alpha[k + 1] - alpha_f
+        for i in range(n_p):
+            acc = d0 * g[i] + d1 * (2.0 * g[i] - prev[i])
+            if varying:
+                acc += a0 * ga[i] + a1 * (2.0 * ga[i] - prev_a[i])
+            for j in range(m):
+                acc += B[i, j] * (u[k, j] + u[k + 1, j])
+            for j in range(na):
+                acc += Bc[i, j] * (du0[j] + du1[j])
+            r[i] = x[i] + q * acc
+        for i in range(n_p, N):
+            r[i] = x[i]
+        prev = g
+        prev_a = ga
+        # the solve: w = L_cc^-1 r_c, s_p = S^-1 (r_p - P1 P2 w), s_c = w - W1 Q2 s_p
+        _block_solve(first, size, blocks, r, w)
+        t = np.dot(P2, np.ascontiguousarray(w[n_p:]))
+        for i in range(n_p):
+            acc = r[i]
+            for j in range(t.shape[0]):
+                acc -= P1[i, j] * t[j]
+            rp[i] = acc
+        sp = np.dot(Sinv, rp)
+        t2 = np.dot(Q2, sp)
+        for i in range(N):
+            x_prev[i] = x[i]
+        for i in range(n_p):
+            x[i] = 2.0 * sp[i] - x_prev[i]
+        for i in range(n_p, N):
+            acc = w[i]
+            for j in range(t2.shape[0]):
+                acc -= W1[i - n_p, j] * t2[j]
+            x[i] = 2.0 * acc - x_prev[i]
+        _limit_gap(U, x, limit, slew, v, v_pred, du0)
+        for a in range(na):
+            v[a] = v_pred[a]
+            v_out[k + 1, a] = v_pred[a]
+        for j in range(p):
+            acc = 0.0
+            for i in range(N):
+                acc += C_out[j, i] * x[i]
+            y[k + 1, j] = acc
+    return x, x_prev
+
+
+def split_block_numpy(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks, Ad, omega, omega_f, E, alpha,
+                      alpha_f, B, u, C_out, y, U, Bc, limit, slew, v, v_out, h):
+    """Plain twin of :func:`split_block` (L_cc^-1 applied as a dense matrix)."""
+    n_c = x.size - n_p
+    Lcc_inv = np.zeros((n_c, n_c))
+    for j, s, blk in zip(first, size, blocks):
+        j = int(j) - n_p
+        Lcc_inv[j:j + s, j:j + s] = blk[:s, :s]
+
+    def applied(xs, v_prev):
+        c = U @ xs
+        a = np.where(slew > 0, np.clip(c, v_prev - slew, v_prev + slew), c)
+        a = np.clip(a, -limit, limit) if limit > 0 else a
+        return a, a - c
+
+    du0 = v - U @ x
+    v_out[0] = v
+    y[0] = C_out @ x
+    for k in range(omega.size - 1):
+        xe = 2 * x - x_prev
+        zp = (omega[k] - omega_f) * x[:n_p] + (omega[k + 1] - omega_f) * xe[:n_p]
+        za = (alpha[k] - alpha_f) * x[:n_p] + (alpha[k + 1] - alpha_f) * xe[:n_p]
+        du1 = applied(xe, v)[1]
+        r = x.copy()
+        r[:n_p] += 0.25 * h * (Ad @ zp + E @ za + B @ (u[k] + u[k + 1]) + Bc @ (du0 + du1))
+        wc = Lcc_inv @ r[n_p:]
+        sp = Sinv @ (r[:n_p] - P1 @ (P2 @ wc))
+        s = np.concatenate([sp, wc - W1 @ (Q2 @ sp)])
+        x, x_prev = 2 * s - x, x
+        v[:], du0 = applied(x, v)
+        v_out[k + 1] = v
+        y[k + 1] = C_out @ x
+    return x, x_prev
