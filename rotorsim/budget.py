@@ -156,7 +156,9 @@ class ModelSize:
 def model_size(rig) -> ModelSize:
     """Nodes (element ends plus one per component that may add a node), DOFs (4 per
     node, 2 per housing), the half bandwidth and the controller's states; of a built
-    plant (:func:`rotorsim.build`), its exact sizes."""
+    plant (:func:`rotorsim.build`), its exact sizes (a ModelSize is returned as it is)."""
+    if isinstance(rig, ModelSize):
+        return rig
     if hasattr(rig, "structure"):
         st = rig.structure
         ctrl = (rig.controller.n_states if rig.controller is not None else 0)
