@@ -34,6 +34,8 @@ import math
 import os
 from dataclasses import dataclass
 
+import numpy as np
+
 from .errors import InputError, Problem
 
 DEFAULT_GIB = 4.0
@@ -120,7 +122,22 @@ def require(estimate: Estimate, key_path: str, value, source: str = "",
     if over:
         raise InputError([Problem(key_path, value, f"a size whose estimated work fits the budget; "
                                   f"{estimate.work} needs " + " and ".join(over), source)])
+    global _last
+    _last = estimate
     return estimate
+
+
+_last: Estimate | None = None
+
+
+def last_estimate() -> Estimate | None:
+    """The estimate the last accepted check made (the command line's busy line shows it)."""
+    return _last
+
+
+def forget_estimate() -> None:
+    global _last
+    _last = None
 
 
 def _gib(nbytes: float) -> str:
@@ -151,6 +168,7 @@ class ModelSize:
     imbalances: int = 0
     controller_states: int = 0     # the controller's own (part of control_states)
     sampled: bool = False          # a digital controller (sample_rate_hz)
+    internal_damping: bool = False  # rotating shaft damping (its modes cost more: _eigen_seconds)
 
 
 def model_size(rig) -> ModelSize:
@@ -168,7 +186,9 @@ def model_size(rig) -> ModelSize:
                          actuators=len(rig.actuators), sensors=len(rig.sensors),
                          imbalances=len(rig.imbalance_positions),
                          controller_states=c.n_states if c is not None else 0,
-                         sampled=bool(c is not None and c.sampled))
+                         sampled=bool(c is not None and c.sampled),
+                         internal_damping=any(bool(np.any(getattr(getattr(e, "mesh", None), "damping_internal", 0.0)))
+                                              for e in st.elements))
     nodes = (sum(s.elements for s in rig.shaft) + 1 + len(rig.disks) + len(rig.bearings)
              + len(rig.supports) + len(rig.imbalance) + len(rig.sensors) + len(rig.actuators))
     housings = sum(b.housing is not None for b in rig.bearings)
@@ -178,7 +198,8 @@ def model_size(rig) -> ModelSize:
     return ModelSize(nodes=nodes, dofs=4 * nodes + 2 * housings, half_band=8 + 2 * min(housings, 1),
                      control_states=ctrl, actuators=len(rig.actuators), sensors=len(rig.sensors),
                      imbalances=len(rig.imbalance), controller_states=_controller_states(rig),
-                     sampled=bool(c is not None and c.params.get("sample_rate_hz")))
+                     sampled=bool(c is not None and c.params.get("sample_rate_hz")),
+                     internal_damping=any(s.damping_internal > 0 for s in rig.shaft))
 
 
 def _controller_states(rig) -> int:
@@ -200,12 +221,26 @@ def _actuator_order(model) -> int:
         return 0
 
 
-def _eigen_seconds(dofs: int, half_band: int, count: int) -> float:
+def _eigen_seconds(dofs: int, half_band: int, count: int, internal_damping: bool = False) -> float:
+    """One eigen solution.  ARPACK shift-invert (``n = 2 dofs`` first-order unknowns, ``k = 2
+    (count + 4) + 6`` wanted, ``ncv = 2 k + 1``): the band LU, about ``8 k`` Arnoldi steps of
+    a band solve and an orthogonalization (``8 n ncv``), and ``20 n ncv^2`` for restarts and
+    the eigenvectors.  Rotating (internal) damping (:mod:`rotorsim.analysis.eigen_cluster`):
+    the operator is three band solves, the wanted set is often asked for twice, and each
+    mode is refined by two complex sparse LUs (about 20 ms each).  Measured on the
+    internal-damping rig with 2,000 elements (8,004 DOFs, 12 modes): 1.7-2.4 s a speed
+    without internal damping (estimate 3.2 s), 1.3-5.1 s with it (estimate 7.4 s).
+    """
     if dofs <= DENSE_EIGEN_LIMIT:
         return 30.0 * (2 * dofs) ** 3 / FLOPS
-    # ARPACK shift-invert: Python-level set-up and iterations, a band LU, and about
-    # 16 Arnoldi steps per wanted pair, each a band solve
-    return ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + 128.0 * (count + 4) * dofs * half_band) / FLOPS
+    n, k = 2 * dofs, 2 * (count + 4) + 6
+    ncv = 2 * k + 1
+    solve = 8.0 * dofs * half_band
+    steps = 8 * k * (3.0 * solve if internal_damping else solve) + 8 * k * 8.0 * n * ncv + 20.0 * n * ncv ** 2
+    seconds = ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + steps) / FLOPS
+    if internal_damping:
+        seconds = 2 * seconds + (count + 4) * 2 * 0.02
+    return seconds
 
 
 # -- estimates per analysis ---------------------------------------------------
@@ -225,9 +260,10 @@ def campbell_estimate(rig, n_speeds: int, count: int = 8) -> Estimate:
     size = model_size(rig)
     kept = count + 4
     memory = n_speeds * size.dofs * kept * 16.0 + n_speeds * kept * 3 * VALUE_BYTES
-    seconds = n_speeds * _eigen_seconds(size.dofs, size.half_band, count)
+    seconds = n_speeds * _eigen_seconds(size.dofs, size.half_band, count, size.internal_damping)
+    how = " with internal damping" if size.internal_damping else ""
     return Estimate(memory, seconds + n_speeds * kept * 3 * VALUE_SECONDS,
-                    f"a Campbell diagram of {n_speeds} speeds x {size.dofs} DOFs x {kept} modes")
+                    f"a Campbell diagram of {n_speeds} speeds x {size.dofs} DOFs x {kept} modes{how}")
 
 
 def critical_map_estimate(rig, n_stiffness: int, count: int = 4) -> Estimate:

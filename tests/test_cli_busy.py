@@ -48,3 +48,15 @@ def test_the_line_is_erased_before_the_result_is_printed(monkeypatch):
         n = len(out.getvalue())
         time.sleep(0.05)
         assert len(out.getvalue()) == n and out.getvalue().endswith("\r\033[K")
+
+
+def test_the_line_says_the_estimated_time(monkeypatch):
+    """Issue 13 item 11: slow valid work says how long it will take (the budget's estimate)."""
+    from rotorsim import budget
+    from rotorsim.cli import busy
+    monkeypatch.setattr(busy, "_bars", 0)
+    out = Tty()
+    with Elapsed("campbell", stream=out, after_s=0.05, every_s=0.02):
+        budget.require(budget.Estimate(1.0, 146.0, "a Campbell diagram"), "points", 49)
+        time.sleep(0.2)
+    assert "rotorsim campbell: working, 0 s of about 146 s estimated" in out.getvalue()

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..results_repr import short_repr
 from .eigen import classify_whirl, damped_modes
+from .eigen_cluster import internal_damping_values
 from .. import budget
 from ..plant import as_plant
 
@@ -95,7 +96,8 @@ def campbell(rig, speeds_rpm, count: int = 8, harmonics=(1,), refine: bool = Tru
     speeds = np.asarray(speeds_rpm, float)
     budget.check_campbell(plant, speeds.size, count, source=plant.source)
     extra = count + 4  # solve a few more so tracks don't fall off the window
-    sets = [damped_modes(system.mats, s, extra, px, py, source=plant.source) for s in speeds]
+    etas = internal_damping_values(plant)
+    sets = [damped_modes(system.mats, s, extra, px, py, source=plant.source, internal_damping=etas) for s in speeds]
     trans = np.concatenate([px, py])
     n = min(min(len(s.eigenvalues) for s in sets), extra)
     freq = np.zeros((speeds.size, n))
@@ -133,7 +135,7 @@ def campbell(rig, speeds_rpm, count: int = 8, harmonics=(1,), refine: bool = Tru
         for m in range(len(keep)):
             g = freq[:, m] - h * speeds / 60.0
             for k in np.flatnonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0):
-                s = _refine(system, px, py, trans, speeds[k], speeds[k + 1], shapes[k][:, m], h, extra) \
+                s = _refine(system, px, py, trans, speeds[k], speeds[k + 1], shapes[k][:, m], h, extra, etas) \
                     if refine else speeds[k] - g[k] * (speeds[k + 1] - speeds[k]) / (g[k + 1] - g[k])
                 crit.append({"speed_rpm": float(s), "mode": int(m), "harmonic": int(h),
                              "whirl": whirl[m][k + (abs(g[k + 1]) < abs(g[k]))]})
@@ -142,13 +144,13 @@ def campbell(rig, speeds_rpm, count: int = 8, harmonics=(1,), refine: bool = Tru
                           critical_speeds=crit, harmonics=tuple(harmonics), rig_name=plant.name)
 
 
-def _refine(system, px, py, trans, s0, s1, shape, h, count):
+def _refine(system, px, py, trans, s0, s1, shape, h, count, etas=()):
     from scipy.optimize import brentq
 
     ref = shape[trans][:, None]
 
     def g(s):
-        ms = damped_modes(system.mats, s, count, px, py)
+        ms = damped_modes(system.mats, s, count, px, py, internal_damping=etas)
         j = int(np.argmax(_mac(ref, ms.shapes[trans])[0]))
         return ms.frequency_hz[j] - h * s / 60.0
 

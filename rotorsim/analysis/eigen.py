@@ -294,14 +294,15 @@ def _split_degenerate(lam, shapes, xdofs, ydofs, rtol=1e-6):
 
 
 def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydofs,
-                 method: str = "auto", source: str = "") -> ModeSet:
+                 method: str = "auto", source: str = "", internal_damping=()) -> ModeSet:
     """The ``count`` lowest oscillatory modes at ``speed_rpm`` (:func:`lowest_oscillatory`).
 
     ``xdofs``/``ydofs`` index the translational DOFs (in ``mats``' numbering) used
     to normalize shapes and to split degenerate pairs.  Every returned mode is checked
     (:func:`backward_error` at most ``RESIDUAL_LIMIT``); a sparse answer that fails is
     redone densely, and a dense one that fails is refused (``InputError`` naming
-    ``source``), never returned wrong.
+    ``source``), never returned wrong.  ``internal_damping``: the shaft's distinct eta
+    values, which place the overdamped cluster (:mod:`rotorsim.analysis.eigen_cluster`).
     """
     M, D, K = system_at(mats, speed_rpm)
     # ARPACK cannot return (nearly) all eigenvalues: small models go dense
@@ -310,7 +311,11 @@ def damped_modes(mats: GlobalMatrices, speed_rpm: float, count: int, xdofs, ydof
     # rotating (internal) damping at speed: see OVERDAMPED
     omega = speed_rpm * RPM if np.any(mats.Kc) else None
     found = None
-    if not dense and omega is not None:
+    if not dense and omega is not None and len(internal_damping):
+        from .eigen_cluster import cluster_filtered_modes
+        found = cluster_filtered_modes(M, D, K, mats.bw, count, omega, internal_damping, lowest_oscillatory,
+                                       COMPLETE_ZETA)
+    if not dense and omega is not None and found is None:
         found = _sparse_modes_rotating(M, D, K, mats.bw, count, omega)
     if dense:
         lam, vec = _dense_modes(M, D, K, mats.bw)

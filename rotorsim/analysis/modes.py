@@ -7,6 +7,7 @@ import numpy as np
 
 from ..results_repr import short_repr
 from .eigen import classify_whirl, damped_modes
+from .eigen_cluster import internal_damping_values
 from ..plant import as_plant
 
 
@@ -84,7 +85,8 @@ def modes(rig, speed_rpm: float, count: int = 12, method: str = "auto") -> Modes
     plant = as_plant(rig)
     system = plant.structure
     px, py = system.pairs()
-    ms = damped_modes(system.mats, speed_rpm, count, px, py, method=method, source=plant.source)
+    ms = damped_modes(system.mats, speed_rpm, count, px, py, method=method, source=plant.source,
+                      internal_damping=internal_damping_values(plant))
     full = system.expand(ms.shapes)
     xd, yd = system.layout.translational_dofs()
     return ModesResult(

@@ -41,7 +41,9 @@ def bar_closed() -> None:
 
 class Elapsed:
     """``with Elapsed("sweep"): ...``: after ``after_s`` seconds, ``rotorsim sweep: working, 3 s``
-    on the terminal, updated every ``every_s``, cleared at the end."""
+    on the terminal (``..., 3 s of about 40 s estimated`` once the command's work budget
+    check has estimated it, :func:`rotorsim.budget.last_estimate`), updated every
+    ``every_s``, cleared at the end."""
 
     def __init__(self, label: str, stream=None, after_s: float = AFTER_S, every_s: float = EVERY_S):
         self.stream = stream or sys.stderr
@@ -59,7 +61,10 @@ class Elapsed:
         while not self._stop.is_set():
             with self._lock:
                 if not _bars and not self._stop.is_set():
-                    self.stream.write(f"\rrotorsim {self.label}: working, {time.monotonic() - t0:.0f} s ")
+                    from ..budget import last_estimate
+                    est = last_estimate()
+                    of = f" of about {est.seconds:.0f} s estimated" if est is not None and est.seconds >= 1 else ""
+                    self.stream.write(f"\rrotorsim {self.label}: working, {time.monotonic() - t0:.0f} s{of} ")
                     self.stream.flush()
                     self._shown = True
             self._stop.wait(self.every_s)
@@ -80,6 +85,8 @@ class Elapsed:
 
     def __enter__(self) -> "Elapsed":
         global _current
+        from ..budget import forget_estimate
+        forget_estimate()            # the command's own check sets the estimate shown
         if self.enabled:
             self._thread = threading.Thread(target=self._run, daemon=True)
             self._thread.start()
