@@ -222,25 +222,18 @@ def _actuator_order(model) -> int:
 
 
 def _eigen_seconds(dofs: int, half_band: int, count: int, internal_damping: bool = False) -> float:
-    """One eigen solution.  ARPACK shift-invert (``n = 2 dofs`` first-order unknowns, ``k = 2
-    (count + 4) + 6`` wanted, ``ncv = 2 k + 1``): the band LU, about ``8 k`` Arnoldi steps of
-    a band solve and an orthogonalization (``8 n ncv``), and ``20 n ncv^2`` for restarts and
-    the eigenvectors.  Rotating (internal) damping (:mod:`rotorsim.analysis.eigen_cluster`):
-    the operator is three band solves, the wanted set is often asked for twice, and each
-    mode is refined by two complex sparse LUs (about 20 ms each).  Measured on the
-    internal-damping rig with 2,000 elements (8,004 DOFs, 12 modes): 1.7-2.4 s a speed
-    without internal damping (estimate 3.2 s), 1.3-5.1 s with it (estimate 7.4 s).
+    """One eigen solution.  ARPACK shift-invert: Python-level set-up and iterations, a band LU
+    and about 16 Arnoldi steps per wanted pair, each a band solve.  Rotating (internal)
+    damping (:mod:`rotorsim.analysis.eigen_cluster`): four times that (three band solves a
+    step, the wanted set sometimes asked for twice) and 20 ms per mode for its refinement.
+    Measured on the internal-damping rig with 2,000 elements (8,004 DOFs, 12 modes, a quiet
+    machine): 0.15-0.20 s a speed without internal damping (estimate 0.14 s), 0.53-1.27 s
+    with it (estimate 0.80 s; before eigen_cluster 0.21-3.2 s, and 3-77 s on a loaded one).
     """
     if dofs <= DENSE_EIGEN_LIMIT:
         return 30.0 * (2 * dofs) ** 3 / FLOPS
-    n, k = 2 * dofs, 2 * (count + 4) + 6
-    ncv = 2 * k + 1
-    solve = 8.0 * dofs * half_band
-    steps = 8 * k * (3.0 * solve if internal_damping else solve) + 8 * k * 8.0 * n * ncv + 20.0 * n * ncv ** 2
-    seconds = ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + steps) / FLOPS
-    if internal_damping:
-        seconds = 2 * seconds + (count + 4) * 2 * 0.02
-    return seconds
+    seconds = ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + 128.0 * (count + 4) * dofs * half_band) / FLOPS
+    return 4.0 * seconds + 0.02 * (count + 4) if internal_damping else seconds
 
 
 # -- estimates per analysis ---------------------------------------------------

@@ -23,6 +23,7 @@ boundary, sampled finely.  None when not proven (the caller solves otherwise).
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as sla
 from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
 
 from ..fe.banded import BandLU, band_to_sparse
@@ -42,23 +43,32 @@ def _region_floor(roots, radius, zeta_max, points=4000):
     return 0.5 * float(np.min(val))      # half: the least value may fall between samples
 
 
-def _refined(Ms, Ds, Ks, lam, x, steps=2):
-    """Inverse iteration on ``lambda^2 M + lambda D + K`` at its own eigenvalue, then the
-    Newton step on ``x^H P(lambda) x``: the Rayleigh quotients of ``S`` on ARPACK's vectors of
-    ``p(S)`` carry 1e-8..1e-6 backward errors on the heavily damped modes; this restores
-    round-off (one complex sparse LU per mode and step)."""
-    from scipy.sparse.linalg import splu
+def _refined(bands, bw, Ms, Ds, Ks, lam, x, steps=2):
+    """Inverse iteration on ``P(lambda) = lambda^2 M + lambda D + K`` at its own eigenvalue,
+    then the Newton step on ``x^H P(lambda) x``: the Rayleigh quotients of ``S`` on ARPACK's
+    vectors of ``p(S)`` carry 1e-8..1e-6 backward errors on the heavily damped modes; a step
+    squares that (one complex band solve, ``bands`` the band-stored M, D, K).  Stops once the
+    normwise residual is at round-off (1e-14)."""
+    scale = [float(np.max(np.abs(a))) for a in bands]
+
+    def products(lam, x):      # P(lambda) x and P'(lambda) x without forming P
+        mx, dx = Ms @ x, Ds @ x
+        return lam * lam * mx + lam * dx + Ks @ x, 2 * lam * mx + dx
     for _ in range(steps):
-        P = (lam * lam * Ms + lam * Ds + Ks).tocsc()
-        dP = 2 * lam * Ms + Ds
+        r, dr = products(lam, x)
+        norm = abs(lam) ** 2 * scale[0] + abs(lam) * scale[1] + scale[2]
+        if np.linalg.norm(r) <= 1e-14 * norm * np.linalg.norm(x):
+            break
+        ab = lam * lam * bands[0] + lam * bands[1] + bands[2]
         try:
-            y = splu(P).solve(np.asarray(dP @ x, complex))
-        except RuntimeError:      # exactly singular: lam is exact already
+            y = sla.solve_banded((bw, bw), ab, dr, check_finite=False)
+        except (np.linalg.LinAlgError, ValueError):      # exactly singular: lam is exact
             break
         if not np.all(np.isfinite(y)):
             break
         x = y / np.linalg.norm(y)
-        lam = lam - (x.conj() @ (P @ x)) / (x.conj() @ (dP @ x))
+        r, dr = products(lam, x)
+        lam = lam - (x.conj() @ r) / (x.conj() @ dr)
     return lam, x
 
 
@@ -117,8 +127,9 @@ def cluster_filtered_modes(M, D, K, bw, count, omega, etas, select, complete_zet
             radius = float(np.max(np.abs(lam[sel])))
             if np.min(np.abs(pv)) < _region_floor(roots, radius, complete_zeta):
                 lam, shapes = lam[sel], vec[:n, sel]
+                Ks = band_to_sparse(K, bw)
                 for j in range(sel.size):
-                    lam[j], shapes[:, j] = _refined(Ms, Ds, band_to_sparse(K, bw), lam[j], shapes[:, j])
+                    lam[j], shapes[:, j] = _refined((M, D, K), bw, Ms, Ds, Ks, lam[j], shapes[:, j])
                 return lam, shapes
         if k >= 2 * n - 2:
             return None
