@@ -6,9 +6,9 @@ spread about 1e-5 relative (the dense spectrum of the internal-damping rig on 10
 at 1000 rpm: 192 eigenvalues at -5000.04..-5000.11 + 104.72i, with eta = 2e-4 s).  The
 shift-invert operator ``S`` (``mu = 1/lambda``) has that cluster among the wanted modes
 at low speed, where the highest wanted modes are heavily damped (zeta 0.55 at 725 Hz on
-that rig) and as far from 0; ARPACK's "LI" ordering, which steps around it, restarted for
-a minute per speed on 2,000 elements (1,102 products with ncv = 61; 3 to 90 s with other
-ncv).  Here ARPACK runs on the real polynomial
+that rig) and as far from 0; ARPACK's "LI" ordering, which steps around it, needed 1,102
+products (ncv = 61) at 1000 rpm on 2,000 elements: 3.2 s on a quiet machine, 56-77 s on a
+loaded one (its restarts' orthogonalizations), 3 to 90 s with other ncv.  Here ARPACK runs on the real polynomial
 
     p(S) = S prod_j (I - lambda_j S)(I - conj(lambda_j) S),   lambda_j = -1/eta_j + i Omega,
 
