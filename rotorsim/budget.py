@@ -34,6 +34,8 @@ import math
 import os
 from dataclasses import dataclass
 
+import numpy as np
+
 from .errors import InputError, Problem
 
 DEFAULT_GIB = 4.0
@@ -120,7 +122,22 @@ def require(estimate: Estimate, key_path: str, value, source: str = "",
     if over:
         raise InputError([Problem(key_path, value, f"a size whose estimated work fits the budget; "
                                   f"{estimate.work} needs " + " and ".join(over), source)])
+    global _last
+    _last = estimate
     return estimate
+
+
+_last: Estimate | None = None
+
+
+def last_estimate() -> Estimate | None:
+    """The estimate the last accepted check made (the command line's busy line shows it)."""
+    return _last
+
+
+def forget_estimate() -> None:
+    global _last
+    _last = None
 
 
 def _gib(nbytes: float) -> str:
@@ -149,27 +166,40 @@ class ModelSize:
     actuators: int
     sensors: int = 0
     imbalances: int = 0
+    controller_states: int = 0     # the controller's own (part of control_states)
+    sampled: bool = False          # a digital controller (sample_rate_hz)
+    internal_damping: bool = False  # rotating shaft damping (its modes cost more: _eigen_seconds)
 
 
 def model_size(rig) -> ModelSize:
     """Nodes (element ends plus one per component that may add a node), DOFs (4 per
     node, 2 per housing), the half bandwidth and the controller's states; of a built
-    plant (:func:`rotorsim.build`), its exact sizes."""
+    plant (:func:`rotorsim.build`), its exact sizes (a ModelSize is returned as it is)."""
+    if isinstance(rig, ModelSize):
+        return rig
     if hasattr(rig, "structure"):
         st = rig.structure
         ctrl = (rig.controller.n_states if rig.controller is not None else 0)
         ctrl += sum(b.realization.n_states for b in (*rig.sensors, *rig.actuators))
+        c = rig.controller
         return ModelSize(nodes=st.n_nodes, dofs=st.mats.n, half_band=st.mats.bw, control_states=ctrl,
                          actuators=len(rig.actuators), sensors=len(rig.sensors),
-                         imbalances=len(rig.imbalance_positions))
+                         imbalances=len(rig.imbalance_positions),
+                         controller_states=c.n_states if c is not None else 0,
+                         sampled=bool(c is not None and c.sampled),
+                         internal_damping=any(bool(np.any(getattr(getattr(e, "mesh", None), "damping_internal", 0.0)))
+                                              for e in st.elements))
     nodes = (sum(s.elements for s in rig.shaft) + 1 + len(rig.disks) + len(rig.bearings)
              + len(rig.supports) + len(rig.imbalance) + len(rig.sensors) + len(rig.actuators))
     housings = sum(b.housing is not None for b in rig.bearings)
     ctrl = _controller_states(rig) + sum(1 for s in rig.sensors if s.bandwidth_hz is not None)
     ctrl += sum(_actuator_order(a.model) for a in rig.actuators)
+    c = rig.controller
     return ModelSize(nodes=nodes, dofs=4 * nodes + 2 * housings, half_band=8 + 2 * min(housings, 1),
                      control_states=ctrl, actuators=len(rig.actuators), sensors=len(rig.sensors),
-                     imbalances=len(rig.imbalance))
+                     imbalances=len(rig.imbalance), controller_states=_controller_states(rig),
+                     sampled=bool(c is not None and c.params.get("sample_rate_hz")),
+                     internal_damping=any(s.damping_internal > 0 for s in rig.shaft))
 
 
 def _controller_states(rig) -> int:
@@ -191,12 +221,19 @@ def _actuator_order(model) -> int:
         return 0
 
 
-def _eigen_seconds(dofs: int, half_band: int, count: int) -> float:
+def _eigen_seconds(dofs: int, half_band: int, count: int, internal_damping: bool = False) -> float:
+    """One eigen solution.  ARPACK shift-invert: Python-level set-up and iterations, a band LU
+    and about 16 Arnoldi steps per wanted pair, each a band solve.  Rotating (internal)
+    damping (:mod:`rotorsim.analysis.eigen_cluster`): four times that (three band solves a
+    step, the wanted set sometimes asked for twice) and 20 ms per mode for its refinement.
+    Measured on the internal-damping rig with 2,000 elements (8,004 DOFs, 12 modes, a quiet
+    machine): 0.15-0.20 s a speed without internal damping (estimate 0.14 s), 0.53-1.27 s
+    with it (estimate 0.80 s; before eigen_cluster 0.21-3.2 s, and 3-77 s on a loaded one).
+    """
     if dofs <= DENSE_EIGEN_LIMIT:
         return 30.0 * (2 * dofs) ** 3 / FLOPS
-    # ARPACK shift-invert: Python-level set-up and iterations, a band LU, and about
-    # 16 Arnoldi steps per wanted pair, each a band solve
-    return ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + 128.0 * (count + 4) * dofs * half_band) / FLOPS
+    seconds = ARPACK_SOLVE_S + (8.0 * dofs * half_band ** 2 + 128.0 * (count + 4) * dofs * half_band) / FLOPS
+    return 4.0 * seconds + 0.02 * (count + 4) if internal_damping else seconds
 
 
 # -- estimates per analysis ---------------------------------------------------
@@ -216,9 +253,10 @@ def campbell_estimate(rig, n_speeds: int, count: int = 8) -> Estimate:
     size = model_size(rig)
     kept = count + 4
     memory = n_speeds * size.dofs * kept * 16.0 + n_speeds * kept * 3 * VALUE_BYTES
-    seconds = n_speeds * _eigen_seconds(size.dofs, size.half_band, count)
+    seconds = n_speeds * _eigen_seconds(size.dofs, size.half_band, count, size.internal_damping)
+    how = " with internal damping" if size.internal_damping else ""
     return Estimate(memory, seconds + n_speeds * kept * 3 * VALUE_SECONDS,
-                    f"a Campbell diagram of {n_speeds} speeds x {size.dofs} DOFs x {kept} modes")
+                    f"a Campbell diagram of {n_speeds} speeds x {size.dofs} DOFs x {kept} modes{how}")
 
 
 def critical_map_estimate(rig, n_stiffness: int, count: int = 4) -> Estimate:
@@ -248,19 +286,38 @@ def runup_steps(start_rpm: float, stop_rpm: float, duration_s: float, steps_per_
     return max(duration_s * steps_per_cycle * f_max, 2000.0)
 
 
+# must match rotorsim/analysis/runup_split.py MIN_STATES
+SPLIT_MIN_STATES = 24
+
+
 def runup_estimate(rig, start_rpm: float, stop_rpm: float, duration_s: float, n_modes: int = 20,
                    steps_per_cycle: int = 64, n_at: int = 0) -> Estimate:
-    """A step is a matrix-vector product of the reduced closed loop; every step's outputs
-    and the speed profile (about 12 numbers per step) are held."""
+    """Every step's outputs and the speed profile (about 12 numbers per step) are held.
+
+    Time, in operations at ``FLOPS`` (coefficients measured on the NASA Lewis surrogate with
+    controllers of 2 to 300 states, 84 to 382 closed-loop states, tests/test_budget.py):
+    0.5 s of set-up; per step ``N^2`` (the dense kernel's products with the ``N x N``
+    transition matrix), or with a controller split off (:mod:`rotorsim.analysis.runup_split`:
+    ``n_c >= SPLIT_MIN_STATES`` continuous states) ``4 n_p^2 + 40 N`` on the plant's
+    ``n_p = N - n_c`` states; per 1 % speed band three closed loops built (``23 N^2`` each) and
+    ``1.5 N^3`` for the dense transition matrices (``1.5 n_p^3`` split); about 34 stability
+    checks of ``1.5 N^3`` (a dense eigenvalue solve).
+    """
     size = model_size(rig)
     steps = runup_steps(start_rpm, stop_rpm, duration_s, steps_per_cycle)
     order = 2 * (n_modes + size.actuators + size.imbalances) + size.control_states
+    n_c = size.controller_states if size.controller_states >= SPLIT_MIN_STATES and not size.sampled else 0
+    n_p = order - n_c
     outputs = size.sensors + 2 * n_at + size.actuators + 2 * size.imbalances
     memory = steps * (outputs + 12) * 8.0
-    # per step a product with the order x order transition matrix; per speed band
-    # (200 of 0.5 %) three closed loops built and two order x order solves
-    ops = steps * 4.0 * order ** 2 + 200 * 10.0 * order ** 3
-    return Estimate(memory, ops / FLOPS, f"a run-up of {steps:.3g} steps x {order} states")
+    top = max(abs(start_rpm), abs(stop_rpm), 1e-9)
+    bands = min(steps, math.ceil(abs(stop_rpm - start_rpm) / (0.01 * top)) + 1)
+    checks = math.ceil(bands / max(1, (bands - 1) // 25))
+    per_step = (4.0 * n_p ** 2 + 40.0 * order) if n_c else float(order) ** 2
+    per_band = 3 * 23.0 * order ** 2 + 1.5 * (n_p if n_c else order) ** 3
+    ops = steps * per_step + bands * per_band + checks * 1.5 * order ** 3
+    how = f", the controller's {n_c} split off" if n_c else ""
+    return Estimate(memory, 0.5 + ops / FLOPS, f"a run-up of {steps:.3g} steps x {order} states{how}")
 
 
 # -- checks the analyses and the command line call ------------------------------
