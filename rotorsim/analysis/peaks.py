@@ -109,15 +109,16 @@ def _crossing(s, y, k, level, step):
         j = i + step
         if y[j] < level:
             return (j, i) if step < 0 else (i, j)
-        if y[j] > y[i]:
+        if y[j] > y[i] * (1.0 + 1e-9):     # a rise, not round-off between close speeds
             return None
         i = j
     return None
 
 
 def half_power(curves: Curves, peaks: list, rtol: float = 1e-4, max_rounds: int = 60, bisect: bool = True):
-    """Fill each peak's N1, N2 and AF: the 0.707 crossings bisected on the solver to
-    ``rtol`` of the band's width (``bisect`` False: interpolated on the curve as it is)."""
+    """Fill each peak's N1, N2 and AF: the 0.707 crossings bracketed on the solver to
+    ``rtol`` of the band's width (:func:`_straddle`; ``bisect`` False: interpolated on the
+    curve as it is)."""
     for _ in range(max_rounds if bisect else 1):
         want = []
         s = curves.speeds
@@ -134,13 +135,35 @@ def half_power(curves: Curves, peaks: list, rtol: float = 1e-4, max_rounds: int 
             width = s[right[1]] - s[left[0]]
             for a, b in (left, right):
                 if s[b] - s[a] > rtol * width:
-                    want.append(0.5 * (s[a] + s[b]))
+                    want += _straddle(s, y, a, b, level, 0.25 * rtol * width)
             n1, n2 = (_interpolate(s, y, a, b, level) for a, b in (left, right))
             p.n1_rpm, p.n2_rpm = n1, n2
             p.amplification_factor = float(p.speed_rpm / (n2 - n1)) if n2 > n1 else None
         if not want or not bisect:
             return
-        curves.add(want)
+        curves.add(_distinct(want, 1e-3 * rtol))
+
+
+def _distinct(speeds, rtol: float) -> list:
+    """``speeds`` without near-copies: curves peaking together (x, y and the orbit of one
+    mode) ask for the same crossing within round-off."""
+    out = []
+    for v in sorted(speeds):
+        if not out or v - out[-1] > rtol * max(abs(v), 1.0):
+            out.append(v)
+    return out
+
+
+def _straddle(s, y, a, b, level, half: float) -> list:
+    """Speeds that close the bracket ``(a, b)`` of a crossing: the curve is smooth there, so
+    the crossing interpolated on the bracket is close, and two points ``half`` either side
+    of it bracket it at the next round (2-3 rounds, where bisection takes 15); kept 5 % of
+    the bracket from its ends, so a poor guess still shrinks it."""
+    sa, sb = float(s[a]), float(s[b])
+    guess = min(max(_interpolate(s, y, a, b, level), sa + 0.05 * (sb - sa)), sb - 0.05 * (sb - sa))
+    if sa < guess - half and guess + half < sb:
+        return [guess - half, guess + half]
+    return [0.5 * (sa + sb)]
 
 
 def _interpolate(s, y, a, b, level) -> float:

@@ -207,8 +207,8 @@ def _warn_if_unstable(plant, speeds, checks: int = 13):
 
 
 def _solver(plant, probes):
-    """A function: speeds -> (node_x, node_y, readings, commands, bearing forces, actuator motions)
-    of the imbalance response there."""
+    """A function: speeds -> (node_x, node_y, readings, commands, bearing DOFs' motion, actuator
+    motions) of the imbalance response there."""
     layout, st = plant.layout, plant.structure
     xd, yd = layout.translational_dofs()
     # Output columns: node x, node y, then the probes' DOFs (layout numbering); DOFs held
@@ -237,8 +237,8 @@ def _solver(plant, probes):
             S = np.array([x.response(1j * w) for x in plant.sensors]).T
             K = controller_on_actuators(plant, plant.controller.response(1j * w))
             cmd = -(K @ (S[:, :, None] * sens))[:, :, 0]
-        return (solved[:, :nn], solved[:, nn:2 * nn], readings, cmd, transmitted_forces(plant, speeds, at_b, bdofs),
-                motion[:, :, 0])
+        # the bearings' DOFs as solved: their forces are made once for every speed at the end
+        return solved[:, :nn], solved[:, nn:2 * nn], readings, cmd, at_b, motion[:, :, 0]
     return at
 
 
@@ -294,9 +294,10 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
                           "(an undamped mode: the response is unbounded at its critical speed); its "
                           "amplitude is that of the closest speed solved", RuntimeWarning, stacklevel=2)
             break
-    s_all, nx, ny, readings, cmd, fb, motion = (np.concatenate(parts) for parts in zip(*chunks))
+    s_all, nx, ny, readings, cmd, at_b, motion = (np.concatenate(parts) for parts in zip(*chunks))
     order = np.argsort(s_all, kind="stable")
-    s_all, nx, ny, readings, cmd, fb, motion = (a[order] for a in (s_all, nx, ny, readings, cmd, fb, motion))
+    s_all, nx, ny, readings, cmd, at_b, motion = (a[order] for a in (s_all, nx, ny, readings, cmd, at_b, motion))
+    fb = transmitted_forces(plant, s_all, at_b, bearing_dofs(plant))
     if check_stability:
         _warn_if_unstable(plant, speeds)
     common = dict(speed_rpm=s_all, node_positions=layout.mesh.node_x, node_x=nx, node_y=ny, probes=probes,
