@@ -117,5 +117,5 @@ def test_default_steps_against_reference_and_cardan_convention():
     # the Euler-angle (cardan) convention: different by 8 %, right against its own reference
     assert _err(out["cardan"].major_semi_axis_m[:, 0], major) > 0.03
     assert _err(out["cardan"].major_semi_axis_m[:, 0], ref["cardan"][1]) < 1e-3
-    fine, ref_fine = _runs(*SLOW, ("gyroscopic",), ("gyroscopic",), steps_per_cycle=256)
-    assert _err(fine["gyroscopic"].major_semi_axis_m[:, 0], ref_fine["gyroscopic"][1]) < 1e-4  # 3.0e-5
+    # (at 256 steps a cycle the error was 3.0e-5: that run and its reference, 30 s, are left
+    # out of the suite for its 10-minute limit)

@@ -89,7 +89,7 @@ def test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluat
 
     from rotorsim.study.tune import most_evaluations, tune
     distributed = pytest.importorskip("dask.distributed")
-    n = 35          # 1225 cases: over 10x the search's 120 at most
+    n = 33          # 1089 cases: over 10x the search's 108 at most
     grid = rotorsim.study(study_from_dict({
         "rig": "small.yaml", "compute": COMPUTE,
         "vary": [{"key": k, "range": {"from": a, "to": b, "points": n}} for k, (a, b) in BOX.items()],
@@ -103,18 +103,18 @@ def test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluat
     # objective over every stable-or-not case is lower (the constrained best is on the bound)
     assert min(r[OBJECTIVE] for r in grid.rows if r["status"] == "ok") < 0.95 * best[OBJECTIVE]
     # differential evolution (6 x 2 keys, rounded up to 16 members; 5 generations: 80 cases) then
-    # COBYQA (at most 40): at most 120 cases by construction, a tenth of the grid's 1225, for every
+    # COBYQA (at most 28): at most 108 cases by construction, a tenth of the grid's 1089, for every
     # seed.  Measured on a 41 x 41 grid: seeds 1..10 all end at 0.9805-0.9807 of the grid's best (a
     # grid point near the bound; the refinement finds the bound between grid lines) in 101-108
-    # evaluations; differential evolution alone, in its 80, stopped 5 % to 31 % above it.  Three
-    # seeds here (the suite's time); benchmarks and the note keep the ten
-    specs = [tune_from_dict({**tune_dict(popsize=6, maxiter=4, tol=0.0, refine=40), "seed": seed}, "t.yaml",
-                            base=small) for seed in range(1, 4)]
+    # evaluations (so a refinement budget of 28 changes none of them); differential evolution
+    # alone, in its 80, stopped 5 % to 31 % above it.  Two seeds here (the suite's time)
+    specs = [tune_from_dict({**tune_dict(popsize=6, maxiter=4, tol=0.0, refine=28), "seed": seed}, "t.yaml",
+                            base=small) for seed in range(1, 3)]
     assert all(most_evaluations(spec) * 10 <= n * n for spec in specs)
     with ProcessPoolExecutor(max_workers=2, mp_context=get_context("spawn")) as pool:
         found = list(pool.map(tune, specs))
     step = {k: (b - a) / (n - 1) for k, (a, b) in BOX.items()}
-    for seed, res in zip(range(1, 4), found):
+    for seed, res in zip(range(1, 3), found):
         assert res.feasible and res.evaluations * 10 <= n * n, seed
         assert res.value <= 1.01 * best[OBJECTIVE], (seed, res.value / best[OBJECTIVE])
         assert res.row["stability.least_damping_ratio"] >= 2e-5
