@@ -55,12 +55,21 @@ def growing(lam, error=None) -> np.ndarray:
     lam = np.asarray(lam, complex).reshape(-1)
     if not lam.size:
         return np.zeros(0, bool)
-    mag = np.abs(lam)
-    floor = FLOOR * float(np.max(mag))
-    out = (lam.real > RELATIVE * mag) & ((mag >= 100.0 * floor) | (lam.real > floor))
+    out = _excess(lam) > 0
     if error is not None:
         out &= lam.real > ERROR_FACTOR * np.asarray(error, float).reshape(-1)
     return out
+
+
+def _excess(lam: np.ndarray) -> np.ndarray:
+    """Per pole, how far its real part is past the damping-ratio tolerance and, near zero,
+    the floor (1/s): > 0 where the cheap tests call it growing."""
+    mag = np.abs(lam)
+    floor = FLOOR * float(np.max(mag))
+    excess = lam.real - RELATIVE * mag
+    near_zero = mag < 100.0 * floor
+    excess[near_zero] = np.minimum(excess[near_zero], lam.real[near_zero] - floor)
+    return excess
 
 
 def pole_errors(A, data_error=None) -> tuple[np.ndarray, np.ndarray]:
@@ -148,12 +157,7 @@ def growth_excess(lam, grows=None) -> float:
     lam = np.asarray(lam, complex).reshape(-1)
     if not lam.size:
         return -np.inf
-    mag = np.abs(lam)
-    floor = FLOOR * float(np.max(mag))
-    excess = lam.real - RELATIVE * mag
-    near_zero = mag < 100.0 * floor
-    excess[near_zero] = np.minimum(excess[near_zero], lam.real[near_zero] - floor)
-    top = float(np.max(excess))
+    top = float(np.max(_excess(lam)))
     if grows is not None and not np.any(grows):
         return min(top, -np.finfo(float).tiny)
     return top
