@@ -98,6 +98,15 @@ def _dense_modes(M, D, K, bw, sigma=0.0):
     return lam[finite], vec[:n, finite]
 
 
+def arpack(matvec, n2: int, k: int, which: str):
+    """``k`` eigenpairs of the real ``n2 x n2`` operator ``matvec`` by ARPACK, with the
+    settings every shift-invert solve here uses: tol 1e-12, ncv >= 2k + 1 (>= 40), and a
+    fixed generic start vector (the same iterations, and time, on every run)."""
+    A = LinearOperator((n2, n2), matvec=matvec, dtype=float)
+    v0 = np.random.default_rng(12345).standard_normal(n2)
+    return eigs(A, k=k, which=which, ncv=min(n2, max(2 * k + 1, 40)), tol=1e-12, maxiter=10 * n2, v0=v0)
+
+
 def _sparse_modes(M, D, K, bw, count, sigma=0.0):
     n = M.shape[1]
     Ms, Ds = band_to_sparse(M, bw), band_to_sparse(D, bw)
@@ -115,12 +124,8 @@ def _sparse_modes(M, D, K, bw, count, sigma=0.0):
         return np.concatenate([a, c + sigma * a])
 
     k = min(2 * count + 6, 2 * n - 2)
-    ncv = min(2 * n, max(2 * k + 1, 40))
-    A = LinearOperator((2 * n, 2 * n), matvec=op, dtype=float)
     try:
-        # a fixed generic start vector: the same iterations (and time) on every run
-        v0 = np.random.default_rng(12345).standard_normal(2 * n)
-        mu, vec = eigs(A, k=k, which="LM", ncv=ncv, tol=1e-12, maxiter=20 * n, v0=v0)
+        mu, vec = arpack(op, 2 * n, k, "LM")
     except ArpackNoConvergence as err:
         mu, vec = err.eigenvalues, err.eigenvectors
     return sigma + 1.0 / mu, vec[:n]
@@ -148,14 +153,11 @@ def _sparse_modes_rotating(M, D, K, bw, count, omega):
         c, d = z[:n], Ms @ z[n:]
         return np.concatenate([lu.solve(-(d + Ds @ c)), c])
 
-    A = LinearOperator((2 * n, 2 * n), matvec=op, dtype=float)
-    v0 = np.random.default_rng(12345).standard_normal(2 * n)
     k = 2 * count + 6
     for _ in range(3):
         k = min(k, 2 * n - 2)
         try:
-            mu, vec = eigs(A, k=k, which="LI", ncv=min(2 * n, max(2 * k + 1, 40)), tol=1e-12,
-                           maxiter=20 * n, v0=v0)
+            mu, vec = arpack(op, 2 * n, k, "LI")
         except ArpackNoConvergence:
             return None
         lam = 1.0 / mu

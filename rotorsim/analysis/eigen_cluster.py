@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.linalg as sla
-from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, LinearOperator, eigs
+from scipy.sparse.linalg import ArpackError, ArpackNoConvergence
 
 from ..fe.banded import BandLU, band_to_sparse
 
@@ -109,14 +109,12 @@ def cluster_filtered_modes(M, D, K, bw, count, omega, etas, select, complete_zet
             y = y - 2.0 * r.real * s1 + abs(r) ** 2 * S(s1)
         return S(y)
 
-    A = LinearOperator((2 * n, 2 * n), matvec=p, dtype=float)
-    v0 = np.random.default_rng(12345).standard_normal(2 * n)
+    from .eigen import arpack       # eigen imports this module
     k = 2 * count + 6
     for _ in range(3):
         k = min(k, 2 * n - 2)
         try:
-            pv, vec = eigs(A, k=k, which="LM", ncv=min(2 * n, max(2 * k + 1, 40)), tol=1e-12,
-                           maxiter=20 * n, v0=v0)
+            pv, vec = arpack(p, 2 * n, k, "LM")
         except (ArpackNoConvergence, ArpackError):
             return None
         Sv = np.array([S(v.real) + 1j * S(v.imag) for v in vec.T]).T
