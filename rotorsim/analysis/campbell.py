@@ -39,6 +39,8 @@ class CampbellResult:
     critical_speeds: list = field(default_factory=list)  # dicts: speed_rpm, mode, whirl, harmonic
     harmonics: tuple = (1,)
     rig_name: str = ""
+    # the rule, reachable from the result: plots read it here and import no analysis
+    excited_by_imbalance = staticmethod(excited_by_imbalance)
 
     @property
     def critical_speeds_rpm(self) -> list:

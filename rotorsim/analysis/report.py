@@ -244,7 +244,7 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
 
 def _largest_pk_pk(res, xs, lo, hi) -> float:
     """Largest peak-to-peak major axis (2 a) at positions ``xs`` within ``lo..hi`` rpm."""
-    from .sweep import orbit_axes
+    from ..orbit import orbit_axes
     band = (res.speed_rpm >= lo) & (res.speed_rpm <= hi)
     if not np.any(band):
         return 0.0

@@ -19,6 +19,7 @@ from .. import budget
 from ..columns import column
 from ..errors import InputError, Problem
 from ..fe.assembly import RPM
+from ..orbit import orbit_axes  # noqa: F401  (also reached as analysis.sweep.orbit_axes)
 from ..plant import as_plant
 from ..plant.frequency import solve
 from ..plant.stations import Probe, shaft_probe
@@ -39,13 +40,6 @@ def sweep_response(plant, speeds_rpm, dofs=None, kernel: str = "numba") -> np.nd
     _, at, _, _ = solve(plant, speeds, w, plant.imbalance[:, None], (w * w)[:, None],
                         np.zeros((0, plant.n_free)), dofs, kernel)
     return at[:, :, 0]
-
-
-def orbit_axes(X: np.ndarray, Y: np.ndarray):
-    """Major and minor semi-axes of the orbit x = Re(X e^{iwt}), y = Re(Y e^{iwt})."""
-    rf = np.abs(X + 1j * Y) / 2
-    rb = np.abs(X - 1j * Y) / 2
-    return rf + rb, np.abs(rf - rb)
 
 
 @dataclass

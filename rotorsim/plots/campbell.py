@@ -26,8 +26,7 @@ def plot_campbell(result):
     for h in result.harmonics:
         ax.plot(s, h * s / 60.0, color="k", lw=0.8)
         ax.annotate(f"{h}X", (s[-1], h * s[-1] / 60.0), fontsize=8)
-    from ..analysis.campbell import excited_by_imbalance
-
+    excited_by_imbalance = result.excited_by_imbalance
     for c in result.critical_speeds:
         # backward 1X crossings open: imbalance does not excite them on isotropic bearings
         ax.plot(c["speed_rpm"], c["harmonic"] * c["speed_rpm"] / 60.0, "o", ms=4, color="k",

@@ -158,7 +158,7 @@ def _unbalance_page(result):
     for ax, case in zip(axes[:, 0], result.cases):
         res = case.sweep
         for name in sorted({p.name.rsplit(" ", 1)[0] for p in res.probes if p.name.startswith("x=")}):
-            from ..analysis.sweep import orbit_axes
+            from ..orbit import orbit_axes
             a = orbit_axes(res.station(f"{name} x"), res.station(f"{name} y"))[0]
             ax.semilogy(res.speed_rpm, 2 * a / UM, lw=1.1, label=f"{name} m")
         _shade(ax, result.operating)
