@@ -2,7 +2,7 @@
 
 Each block is a linear system with a realization (for the time domain) and a
 frequency response (for the steady state); the interconnection
-(:mod:`rotorsim.plant.interconnect`) joins them by port name to the structure.
+(:mod:`rotorsim.plant.frequency`, :mod:`rotorsim.plant.state_space`) joins them by port name to the structure.
 
 - :class:`ActuatorBlock`: inputs ``command`` (V) and ``motion`` (m, the station's
   motion along the line of action), output ``force`` (N) on the structure along the
@@ -11,8 +11,9 @@ frequency response (for the steady state); the interconnection
   ``y = S(s) m``, ``S = gain`` or ``gain / (1 + s / (2 pi f_b))``.
 - :class:`ControllerBlock`: inputs sensor signals, outputs actuator commands,
   ``u = -(C x + D y + E y')``, ``x' = A x + B y``.  ``E`` carries an ideal
-  derivative (a ``pd`` controller without a filter); SISO ``loops`` are a gain
-  pattern of copies of one SISO controller.  ``filters`` (rotorsim.plant.filters) sit
+  derivative (a ``pd`` controller without a filter).  However the rig writes it (SISO
+  ``loops``, a MIMO ``state_space``, an explicit ``diagram`` of blocks), the controller is
+  the reduction of a diagram (rotorsim.plant.diagram) to this one map.  ``filters`` (rotorsim.plant.filters) sit
   in series on every command; a sampled controller and a computation delay
   (rotorsim.plant.digital) are part of its :meth:`ControllerBlock.response`, so every
   frequency-domain query includes them.
@@ -24,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..lti import StateSpace, TransferFunction, realize, ss, tf
+from .diagram import Connection, Diagram, SignalBlock, reduce
 
 
 @dataclass(frozen=True, eq=False)
@@ -138,22 +140,16 @@ def _pade_order() -> int:
 
 
 def _series_outputs(A, B, C, D, E, F: StateSpace):
-    """The controller ``(A..E)`` followed by a copy of the SISO filter ``F`` on each output.
-
-    With filter state ``xf`` driven by ``v = C x + D y + E y'``, the state
-    ``w = xf - Bf E y`` removes ``y'`` from the state equation (exact):
-    ``w' = Af w + Bf (C x + D y) + Af Bf E y``, output ``Cf w + Cf Bf E y + Df v``.
-    """
-    no, n = C.shape
-    nf = F.n_states
-    I = np.eye(no)
-    Af, Bf, Cf = np.kron(I, F.A), np.kron(I, F.B), np.kron(I, F.C)
-    Df = float(F.D[0, 0])
-    A2 = np.block([[A, np.zeros((n, no * nf))], [Bf @ C, Af]])
-    B2 = np.vstack([B, Bf @ D + Af @ Bf @ E])
-    C2 = np.hstack([Df * C, Cf])
-    D2 = Df * D + Cf @ Bf @ E
-    return A2, B2, C2, D2, Df * E
+    """The controller ``(A..E)`` followed by a copy of the SISO filter ``F`` on each output:
+    a diagram of the two, reduced (rotorsim/plant/diagram.py removes the derivative's rate
+    from the filters' states exactly)."""
+    no, ni = D.shape
+    ins, outs = tuple(f"y{j}" for j in range(ni)), tuple(f"u{a}" for a in range(no))
+    core = SignalBlock("k", A, B, C, D, E, ins, outs)
+    filters = tuple(SignalBlock.from_state_space(f"f{a}", F) for a in range(no))
+    links = ([Connection(y, f"k.{y}") for y in ins]
+             + [c for a, u in enumerate(outs) for c in (Connection(f"k.{u}", f"f{a}"), Connection(f"f{a}", u))])
+    return reduce(Diagram((core, *filters), tuple(links), ins, outs))
 
 
 def timed_controller(block: ControllerBlock, filters=(), sample_rate_hz=None, delay_s=None) -> ControllerBlock:
@@ -226,23 +222,13 @@ def split_derivative(h: TransferFunction) -> tuple[float, StateSpace]:
 def loops_controller(siso: tuple[float, StateSpace], loops, sensors: tuple, actuators: tuple,
                      command_limit=None) -> ControllerBlock:
     """The MIMO block of SISO ``loops`` [(sensor, actuator, gain)], each a copy of one
-    controller ``siso = (e, P)``: ``u_a = -sum_l gain_l (P + e s) y_{s_l}``."""
+    controller ``siso = (e, P)``: ``u_a = -sum_l gain_l (P + e s) y_{s_l}``; the loops
+    spelled as a diagram (a copy of the controller per loop, sensor -> copy -> actuator)."""
     e, P = siso
-    n, nl = P.n_states, len(loops)
-    ni, no = len(sensors), len(actuators)
-    A = np.zeros((n * nl, n * nl))
-    B = np.zeros((n * nl, ni))
-    C = np.zeros((no, n * nl))
-    D = np.zeros((no, ni))
-    E = np.zeros((no, ni))
-    for k, (sensor, actuator, g) in enumerate(loops):
-        j, a = sensors.index(sensor), actuators.index(actuator)
-        xs = slice(k * n, (k + 1) * n)
-        A[xs, xs] = P.A
-        B[xs, j] = P.B[:, 0]
-        C[a, xs] += g * P.C[0]
-        D[a, j] += g * P.D[0, 0]
-        E[a, j] += g * e
+    copies = tuple(SignalBlock.from_state_space(f"loop{k}", P, e) for k in range(len(loops)))
+    links = tuple(c for k, (sensor, actuator, g) in enumerate(loops)
+                  for c in (Connection(sensor, f"loop{k}"), Connection(f"loop{k}", actuator, g)))
+    A, B, C, D, E = reduce(Diagram(copies, links, tuple(sensors), tuple(actuators)))
     return ControllerBlock(tuple(sensors), tuple(actuators), A, B, C, D, E, command_limit)
 
 

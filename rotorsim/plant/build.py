@@ -16,7 +16,9 @@ from ..model.mesh import build_mesh
 from ..model.model import layout_dofs
 from .blocks import (ActuatorBlock, controller_transfer, loops_controller, sensor_block, split_derivative,
                      state_space_controller, timed_controller)
+from .diagram import DiagramError
 from .plant import Plant
+from .signal_blocks import diagram_controller
 from .stations import station_probe
 from .conditioning import refuse_imbalance
 from .structure import assemble_structure
@@ -58,6 +60,12 @@ def _controller_core(rig, sensors, problems):
     names = tuple(s.name for s in sensors)
     actuators = tuple(a.name for a in rig.actuators)
     p = spec.params
+    if spec.type == "diagram":
+        try:
+            return diagram_controller(spec, names, actuators, limit)
+        except DiagramError as err:
+            problems.append(Problem("controller.connections", err.value, err.expected, rig.source))
+            return None
     if spec.is_mimo:
         return state_space_controller(*(np.array(p[k], float) for k in "ABCD"), spec.inputs, spec.outputs, limit)
     if spec.type == "state_space":   # SISO, used as given in every loop

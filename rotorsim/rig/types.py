@@ -190,6 +190,9 @@ class ControllerSpec:
     # filters in series with the controller on every command: validated entries
     # {type: notch|lead_lag|low_pass, ...} (rotorsim.plant.filters)
     filters: tuple[dict, ...] = ()
+    # a diagram: validated block entries {name, type, ...} and connections (from, to, gain)
+    blocks: tuple[dict, ...] = ()
+    connections: tuple[tuple, ...] = ()
 
     @property
     def is_mimo(self) -> bool:

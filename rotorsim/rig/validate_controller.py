@@ -5,6 +5,8 @@ A ``state_space`` controller is either one SISO ``C(s)`` used in every loop
 ``inputs`` (sensors, the columns of B and D) and ``outputs`` (actuators, the rows
 of C and D), commands ``u = -(C x + D y)``, ``x' = A x + B y``.
 
+A ``diagram`` names its blocks and connects their ports (rotorsim/rig/validate_diagram.py).
+
 Every type also takes ``sample_rate_hz`` (a digital controller: Tustin, zero-order
 hold), ``delay_s`` (computation delay) and ``filters`` (a chain of notch, lead_lag and
 low_pass filters in series on every command): rotorsim/plant/digital.py, filters.py.
@@ -15,20 +17,19 @@ from dataclasses import replace
 
 from ..errors import MISSING
 from .types import ControllerSpec, Loop
+from .validate import Checker, item, join
 from .validate_blocks import MAX_FILTER_HZ
-from .validate import Checker, as_list, item, join
+from .validate_diagram import check_diagram
+from .validate_lti import FILTER_KEYS, FILTER_TYPES, _filter, _state_space, transfer_polynomials  # noqa: F401
 
-CONTROLLER_TYPES = ("pd", "transfer_function", "state_space")
+CONTROLLER_TYPES = ("pd", "transfer_function", "state_space", "diagram")
 TIMING_KEYS = ("sample_rate_hz", "delay_s", "filters")
 CONTROLLER_KEYS = {
     "pd": ("type", "kp", "kd", "derivative_filter_hz", "command_limit", "loops", *TIMING_KEYS),
     "transfer_function": ("type", "num", "den", "command_limit", "loops", *TIMING_KEYS),
     "state_space": ("type", "A", "B", "C", "D", "command_limit", "loops", "inputs", "outputs", *TIMING_KEYS),
+    "diagram": ("type", "blocks", "connections", "command_limit", *TIMING_KEYS),
 }
-FILTER_TYPES = ("notch", "lead_lag", "low_pass")
-FILTER_KEYS = {"notch": ("type", "freq_hz", "width_hz", "depth_db"),
-               "lead_lag": ("type", "zero_hz", "pole_hz"),
-               "low_pass": ("type", "freq_hz", "order", "damping")}
 # a delay longer than a second is no computation delay; it also keeps ln(z)/T and the
 # Pade realization in range
 MAX_DELAY_S = 1.0
@@ -36,23 +37,6 @@ MAX_DELAY_S = 1.0
 MAX_SAMPLE_RATE_HZ = 1e7
 MAX_DELAY_SAMPLES = 1000
 LOOP_KEYS = ("sensor", "actuator", "gain")
-
-
-def _polynomial(ck: Checker, entry: dict, key: str, path: str):
-    where = join(path, key)
-    seq = entry.get(key, MISSING)
-    expected = "a list of numbers, ascending powers of s (b0, b1, b2, ...)"
-    seq = as_list(seq)
-    if not seq:
-        ck.add(where, entry.get(key, MISSING), expected)
-        return None
-    nums = [ck.value_number(v, item(where, j)) for j, v in enumerate(seq)]
-    return None if None in nums else tuple(nums)
-
-
-def _degree(coefs) -> int:
-    nonzero = [j for j, c in enumerate(coefs) if c != 0.0]
-    return nonzero[-1] if nonzero else -1
 
 
 def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
@@ -76,17 +60,14 @@ def check_controller(ck: Checker, data: dict, sensors: set, actuators: set):
                                                        gt=0.0, le=MAX_FILTER_HZ)
     elif kind == "transfer_function":
         ck.keys(entry, "controller", CONTROLLER_KEYS["transfer_function"])
-        num = _polynomial(ck, entry, "num", "controller")
-        den = _polynomial(ck, entry, "den", "controller")
-        if den is not None and _degree(den) < 0:
-            ck.add("controller.den", entry["den"], "a denominator that is not all zeros")
-            den = None
-        elif num is not None and den is not None and _degree(num) > _degree(den):
-            ck.add("controller.num", entry["num"],
-                   f"a proper transfer function: degree of num ({_degree(num)}) <= degree "
-                   f"of den ({_degree(den)})")
-            num = None
-        params["num"], params["den"] = num, den
+        params["num"], params["den"] = transfer_polynomials(ck, entry, "controller")
+    elif kind == "diagram":
+        ck.keys(entry, "controller", CONTROLLER_KEYS["diagram"])
+        diagram = check_diagram(ck, entry, sensors, actuators)
+        if diagram is None or filters is None or None in params.values():
+            return None
+        return ControllerSpec(type="diagram", params=params, filters=filters, blocks=diagram[0],
+                              connections=diagram[1])
     elif kind == "state_space":
         ck.keys(entry, "controller", CONTROLLER_KEYS["state_space"])
         if "inputs" in entry or "outputs" in entry:
@@ -123,31 +104,6 @@ def _timing(ck: Checker, entry: dict, params: dict):
         ok = ok and f is not None
         out.append(f)
     return tuple(out) if ok else None
-
-
-def _filter(ck: Checker, raw, path: str):
-    entry = ck.mapping(raw, path, "a filter {type: notch|lead_lag|low_pass, ...}")
-    if entry is None:
-        return None
-    kind = ck.text(entry, "type", path, choices=FILTER_TYPES)
-    if kind is None:
-        return None
-    ck.keys(entry, path, FILTER_KEYS[kind])
-    hz = {"gt": 0.0, "le": MAX_FILTER_HZ}
-    if kind == "notch":
-        f = {"freq_hz": ck.number(entry, "freq_hz", path, **hz),
-             "width_hz": ck.number(entry, "width_hz", path, **hz),
-             "depth_db": ck.number(entry, "depth_db", path, gt=0.0, le=200.0)}
-    elif kind == "lead_lag":
-        f = {"zero_hz": ck.number(entry, "zero_hz", path, **hz), "pole_hz": ck.number(entry, "pole_hz", path, **hz)}
-    else:
-        f = {"freq_hz": ck.number(entry, "freq_hz", path, **hz),
-             "order": ck.integer(entry, "order", path, default=1, ge=1, le=2),
-             "damping": ck.number(entry, "damping", path, default=2 ** -0.5, gt=0.0, le=10.0)}
-        if f["order"] == 1 and "damping" in entry:
-            ck.add(join(path, "damping"), entry["damping"], "no damping for a first-order low_pass (order: 2 has one)")
-            return None
-    return None if None in f.values() else {"type": kind, **f}
 
 
 def _known(names: set, what: str) -> str:
@@ -195,50 +151,6 @@ def _mimo(ck: Checker, entry: dict, sensors: set, actuators: set, params: dict):
     if None in params.values() or "loops" in entry:
         return None
     return ControllerSpec(type="state_space", params=params, inputs=inputs, outputs=outputs)
-
-
-def _matrix(ck: Checker, entry: dict, key: str, rows, cols, required=True):
-    """A numeric matrix (list of rows) of shape ``rows x cols`` (``None`` = any).
-
-    A single row or column may also be written as a flat list, and a 1 x 1
-    matrix as a number.  Returns a tuple of row tuples, or ``None`` after
-    recording a problem.
-    """
-    where = join("controller", key)
-    value = entry.get(key, MISSING)
-    if value is MISSING and not required:
-        return ((0.0,) * cols,) * rows if rows and cols else None
-    shape = f"{rows if rows is not None else 'n'} x {cols if cols is not None else 'n'}"
-    expected = f"a {shape} matrix of numbers, as a list of rows"
-    if isinstance(value, (list, tuple)) and value and not isinstance(value[0], (list, tuple)):
-        value = [list(value)] if rows == 1 else [[v] for v in value]
-    elif not isinstance(value, (list, tuple, dict)) and value is not MISSING and rows in (1, None) \
-            and cols in (1, None):
-        number = ck.value_number(value, where)
-        return None if number is None else ((number,),)
-    if (not isinstance(value, list) or not value
-            or not all(isinstance(r, (list, tuple)) and r for r in value)
-            or len({len(r) for r in value}) != 1
-            or (rows is not None and len(value) != rows)
-            or (cols is not None and len(value[0]) != cols)):
-        ck.add(where, entry.get(key, MISSING), expected)
-        return None
-    out = [[ck.value_number(v, f"{where}[{i}][{j}]") for j, v in enumerate(r)]
-           for i, r in enumerate(value)]
-    return None if any(None in r for r in out) else tuple(tuple(r) for r in out)
-
-
-def _state_space(ck: Checker, entry: dict, m: int = 1, p: int = 1) -> dict:
-    """``A`` (n x n), ``B`` (n x m), ``C`` (p x n), ``D`` (p x m, default 0)."""
-    a = _matrix(ck, entry, "A", None, None)
-    if a is not None and len(a) != len(a[0]):
-        ck.add("controller.A", entry["A"], f"a square matrix (it is {len(a)} x {len(a[0])})")
-        a = None
-    n = len(a) if a is not None else None
-    b = _matrix(ck, entry, "B", n, m) if n is not None else None
-    c = _matrix(ck, entry, "C", p, n) if n is not None else None
-    d = _matrix(ck, entry, "D", p, m, required=False)
-    return {"A": a, "B": b, "C": c, "D": d}
 
 
 def _loops(ck: Checker, entry: dict, sensors: set, actuators: set):
