@@ -22,7 +22,7 @@ def cowper_shear_coefficient(od, id_, nu):
     Examples
     --------
     >>> round(float(cowper_shear_coefficient(0.05, 0.0, 0.3)), 6)
-    0.886076
+    0.886364
     """
     m2 = (np.asarray(id_, dtype=float) / np.asarray(od, dtype=float)) ** 2
     nu = np.asarray(nu, dtype=float)
