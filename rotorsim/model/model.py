@@ -15,6 +15,9 @@ _DIRECTION = {"x": (0, 1.0), "y": (1, 1.0), "-x": (0, -1.0), "-y": (1, -1.0)}
 
 @dataclass(frozen=True)
 class Layout:
+    """The DOF numbering of a structure: four DOFs per shaft node (x, y, rx, ry) from
+    ``node_dof``, elements' own DOFs (a housing's x, y) from ``extra_dof``, ``n_dof`` in all."""
+
     mesh: Mesh
     node_dof: np.ndarray            # first DOF of each node
     extra_dof: dict                 # element key -> first of its own DOFs

@@ -30,6 +30,14 @@ from .diagram import Connection, Diagram, SignalBlock, reduce
 
 @dataclass(frozen=True, eq=False)
 class ActuatorBlock:
+    """An actuator on the structure: inputs ``command`` (V) and ``motion`` (m, along its line of
+    action), output ``force`` (N): ``F = Hc(s) u + Hm(s) m`` (docs/actuators.md).
+
+    ``motion`` is the free-DOF row of the line of action (signed by the rig's ``direction``);
+    ``realization`` the plug-in's state space, inputs (command, motion); the limits are the
+    rig's, for run-ups and reports.
+    """
+
     name: str
     model: object               # an actuators.Actuator
     motion: np.ndarray          # free-DOF row: m = motion @ q (line of action, signed)
@@ -46,6 +54,9 @@ class ActuatorBlock:
 
 @dataclass(frozen=True, eq=False)
 class SensorBlock:
+    """A probe: input the motion ``reading @ q`` (m) of its station, output its signal (V),
+    ``y = S(s) m`` with ``transfer`` = ``S`` (V/m)."""
+
     name: str
     reading: np.ndarray         # free-DOF row: the motion the sensor sees, reading @ q
     transfer: TransferFunction  # signal per metre

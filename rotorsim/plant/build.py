@@ -121,9 +121,11 @@ def build(rig, loop: str | None = None, reuse: Plant | None = None) -> Plant:
     Examples
     --------
     >>> import rotorsim
-    >>> plant = rotorsim.build(rotorsim.load_rig("rigs/nasa_lewis_avc.yaml"))   # doctest: +SKIP
-    >>> plant.loop, plant.actuator_names                                           # doctest: +SKIP
-    ('closed', ('act_x', 'act_y'))
+    >>> plant = rotorsim.build(rotorsim.load_rig("rigs/nasa_lewis_avc.yaml"))
+    >>> plant.loop, plant.actuator_names
+    ('closed', ('ax1', 'ax2', 'ay1', 'ay2'))
+    >>> rotorsim.build(plant, loop="open").loop     # a plant is built already: the switch only
+    'open'
     """
     if isinstance(rig, Plant):
         return rig if loop is None else rig.with_loop(loop)

@@ -19,6 +19,27 @@ from .structure import Structure
 
 @dataclass(frozen=True, eq=False)
 class Plant:
+    """The rotor structure and its blocks, with named inputs and outputs: what every query takes.
+
+    Made by :func:`rotorsim.build` from a rig (the one reader of the rig): ``structure``
+    (assembled free-DOF matrices, the elements and their DOF layout), ``imbalance`` (the
+    complex force per unit spin speed squared on the free DOFs), the ``actuators`` and
+    ``sensors`` blocks placed on the structure, one ``controller`` block (sensors -> commands,
+    the reduction of the rig's diagram) and the ``bearings`` for their transmitted forces.
+    ``loop`` (``open``: actuators attached, commands are inputs; ``closed``: the controller
+    drives them) is switched by :meth:`with_loop`; ``derived`` holds what queries derive from the
+    rotor alone (reduced rotors), shared by plants of equal ``rotor_parts``.
+
+    Examples
+    --------
+    >>> import rotorsim
+    >>> plant = rotorsim.build(rotorsim.load_rig("rigs/nasa_lewis_avc.yaml"))
+    >>> plant.loop, plant.actuator_names
+    ('closed', ('ax1', 'ax2', 'ay1', 'ay2'))
+    >>> plant.input_names()[:3]
+    ['imbalance', 'ax1', 'ax2']
+    """
+
     name: str
     source: str
     structure: Structure

@@ -19,6 +19,9 @@ DIRECTIONS = ("x", "y", "-x", "-y")
 
 @dataclass(frozen=True)
 class Signal:
+    """What an input or output name of a plant means (module docstring: the names);
+    ``target`` names the actuator, sensor or bearing, ``x``/``housing`` the station."""
+
     kind: str          # imbalance | command | station | sensor | actuator_force | bearing_force
     name: str          # the full name as given
     target: str = ""   # actuator / sensor / bearing name

@@ -18,6 +18,9 @@ DIRECTIONS = ("x", "y", "-x", "-y")
 
 @dataclass(frozen=True)
 class Material:
+    """A shaft or disk material: Young's modulus ``E`` and shear modulus ``G`` (Pa), density ``rho``
+    (kg/m^3); the rig gives ``E`` and ``nu``, ``G = E / (2 (1 + nu))``."""
+
     name: str
     E: float
     G: float
@@ -47,6 +50,9 @@ class Section:
 
 @dataclass(frozen=True)
 class Disk:
+    """A rigid disk at ``x`` (m): ``mass`` (kg), polar and diametral inertia ``Ip``, ``Id``
+    (kg m^2), from the rig's ``mass/Ip/Id`` or its ``od/id/width/material``."""
+
     name: str
     x: float
     mass: float
@@ -129,6 +135,9 @@ class Support:
 
 @dataclass(frozen=True)
 class Imbalance:
+    """An imbalance at ``x`` (m): ``amount`` = mass x eccentricity (kg m) at ``phase_deg``; its
+    force is ``amount W^2`` rotating forward with the shaft."""
+
     x: float
     amount: float  # kg m
     phase_deg: float = 0.0
@@ -147,6 +156,9 @@ class Station:
 
 @dataclass(frozen=True)
 class Sensor:
+    """A displacement probe at ``station`` reading the motion along ``direction`` (``x``, ``y``,
+    ``-x``, ``-y``): ``gain`` V/m, first order with ``bandwidth_hz`` when given."""
+
     name: str
     station: Station
     direction: str
@@ -172,6 +184,8 @@ class ActuatorSpec:
 
 @dataclass(frozen=True)
 class Loop:
+    """One SISO loop of the controller: ``u_actuator = -gain C(s) y_sensor``."""
+
     sensor: str
     actuator: str
     gain: float = 1.0
@@ -201,6 +215,21 @@ class ControllerSpec:
 
 @dataclass(frozen=True)
 class Rig:
+    """A validated rig: the rig file's content in SI units, plain data (no numerics, no matrices).
+
+    Made by :func:`rotorsim.load_rig` (or ``rig_from_dict``), read only by the builder
+    (:func:`rotorsim.build`), which turns it into a :class:`~rotorsim.plant.Plant`.  Every
+    key of the file has its field here (docs/rig-format.md); ``source`` names the file for
+    messages; ``analysis`` holds the rig's defaults for the queries.
+
+    Examples
+    --------
+    >>> import rotorsim
+    >>> rig = rotorsim.load_rig("rigs/friswell_5_9_1.yaml")
+    >>> rig.name, round(rig.length, 3), [b.name for b in rig.bearings]
+    ('Friswell et al. Example 5.9.1', 1.5, ['b1', 'b2'])
+    """
+
     name: str
     materials: dict[str, Material]
     shaft: tuple[Section, ...]
