@@ -12,7 +12,9 @@ actuator resists motion (``H_motion(0) < 0``).
 A new actuator is one short class: set ``type_name`` and ``description``,
 implement :meth:`Actuator.from_params` and :meth:`Actuator.channels`; the base
 class derives :meth:`transfer` and a minimal :meth:`state_space` from them.
-Override :meth:`state_space` when the model has a natural structure to keep.
+Override :meth:`state_space` when the model has a natural structure to keep, and
+:meth:`Actuator.structure` when the actuator attaches a mass, stiffness or damping to
+its station (the channels must be proper: a moving mass belongs there).
 
 Whatever a plug-in returns is checked where it is evaluated: :meth:`transfer` must
 be finite at every ``s`` asked for (the loader probes only two frequencies) and
@@ -148,6 +150,18 @@ class Actuator:
     def channels(self) -> tuple[TransferFunction, TransferFunction]:
         """``(H_command, H_motion)`` as transfer functions (N/V, N/m)."""
         raise NotImplementedError
+
+    def structure(self) -> dict:
+        """What the actuator adds to the rotor's structure at its station, along its line of
+        action: ``{"mass": kg, "stiffness": N/m, "damping": N s/m}`` (any subset; none: ``{}``).
+
+        A moving mass (a voice coil's, a shaker's armature) is ``-m s^2`` in the motion channel,
+        improper, so no realization can hold it; declared here it joins the structure's mass
+        matrix, exactly and in every analysis (modes and Campbell included).  The same for a
+        suspension's stiffness and a back-emf's damping ``(B l)^2 / R``.  The channels then
+        carry only what is left (e.g. ``H_command = B l / R``, ``H_motion = 0``).
+        """
+        return {}
 
     def transfer(self, s) -> tuple[np.ndarray, np.ndarray]:
         """``(H_command(s), H_motion(s))`` at complex ``s`` (array), in N/V and N/m."""

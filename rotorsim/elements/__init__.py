@@ -4,10 +4,10 @@
 the builder (:mod:`rotorsim.plant.build`) calls them.  A new element kind is a module
 here, its entry in ``KINDS``, its rig validation and its documentation: no solver changes.
 """
-from . import bearing, disk, housing, shaft, support
+from . import attached, bearing, disk, housing, shaft, support
 from .base import MATRICES, SPEED_DEPENDENT, Blocks, Entries  # noqa: F401
 
-KINDS = (shaft, disk, bearing, housing, support)
+KINDS = (shaft, disk, bearing, housing, support, attached)
 
 
 def elements_from_rig(rig, mesh) -> list:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..elements import elements_from_rig
+from ..elements.attached import attached_values
 from ..elements.bearing import Bearing
 from ..errors import InputError, Problem
 from ..model.mesh import build_mesh
@@ -102,11 +103,14 @@ def build_structure(rig):
 
 def rotor_parts(rig) -> tuple:
     """Everything of ``rig`` the structure, the imbalance and the reduced rotors are made
-    from: the shaft and its parts, and where sensors and actuators sit (they place nodes
-    and the reduction's static loads).  Not the controller, the sensors' gains or the
-    actuators' models: rigs that differ only there are the same rotor."""
+    from: the shaft and its parts, where sensors and actuators sit (they place nodes
+    and the reduction's static loads) and what actuators attach to the structure (a moving
+    mass).  Not the controller, the sensors' gains or the actuators' channels: rigs that
+    differ only there are the same rotor."""
     return (rig.beam, rig.shaft, rig.disks, rig.bearings, rig.supports, rig.imbalance,
-            tuple(s.station for s in rig.sensors), tuple((a.station, a.direction) for a in rig.actuators))
+            tuple(s.station for s in rig.sensors),
+            tuple((a.station, a.direction, attached_values(a.model) if a.model is not None else ())
+                  for a in rig.actuators))
 
 
 def build(rig, loop: str | None = None, reuse: Plant | None = None) -> Plant:

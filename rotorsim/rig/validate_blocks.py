@@ -204,13 +204,41 @@ def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
         raise
     except BaseException as err:  # any failure of a plug-in's model is the rig's problem
         finite, reason = False, f"{type(err).__name__}: {err}"
+    if not finite and "improper" in reason:
+        ck.add(join(path, "type"), kind, f"a plug-in whose channels are proper ({reason}): a moving mass "
+               "(-m s^2) or a velocity term (c s) in H_motion has no realization; the plug-in declares it "
+               "in structure() as mass or damping (docs/actuators.md)")
+        return None
     if not finite:
         ck.add(join(path, "params"), params, "parameters whose state-space realization and "
                f"frequency response are finite (evaluating them gave {reason})")
         return None
+    attached = _structure_problem(model)
+    if attached:
+        ck.add(join(path, "type"), kind, attached)
+        return None
     if not check_motion_sign(ck, model, params, join(path, "params"), allowed):
         return None
     return model
+
+
+def _structure_problem(model) -> str:
+    """Why a model's ``structure()`` cannot join the rotor's matrices ("" if it can)."""
+    what = ("a plug-in whose structure() gives {mass: kg >= 0, stiffness: N/m, damping: N s/m}, "
+            "finite numbers")
+    try:
+        declared = model.structure() if callable(getattr(model, "structure", None)) else {}
+    except KeyboardInterrupt:
+        raise
+    except BaseException as err:
+        return f"{what} (it raised {type(err).__name__}: {err})"
+    if not isinstance(declared, dict) or not set(declared) <= {"mass", "stiffness", "damping"}:
+        return f"{what} (it gave {brief_repr(declared)})"
+    for key, value in declared.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)) \
+                or not np.isfinite(value) or (key == "mass" and value < 0):
+            return f"{what} (its {key} is {brief_repr(value)})"
+    return ""
 
 
 def check_actuators(ck: Checker, data: dict, length, housed: dict):
