@@ -19,8 +19,7 @@ from .shipped import shipped_rig, shipped_rigs  # noqa: F401
 
 __version__ = "0.1.0"
 
-_ANALYSES = ("build", "campbell", "closed_loop_campbell", "critical_speed_map", "frequency_response", "linearize",
-             "margins", "modes", "reduce_rotor", "runup", "stability", "sweep")
+from .registry import NAMES as _ANALYSES  # every analysis, declared once (rotorsim/registry.py)
 __all__ = ["load_rig", "shipped_rig", "shipped_rigs", "InputError", "Problem", "study", "load_study", "tune", *_ANALYSES]
 
 
@@ -36,10 +35,10 @@ def load_rig(path, overrides=None):
 
 def __getattr__(name):
     if name in _ANALYSES:
-        from . import analysis  # loads numpy and scipy, so the thread limit reaches their BLAS
+        from .registry import analysis  # its module loads numpy and scipy: the limit reaches their BLAS
         from .threads import one_blas_thread
 
-        func = one_blas_thread(getattr(analysis, name))
+        func = one_blas_thread(analysis(name).load())
         globals()[name] = func  # wrapped once: rotorsim.modes is rotorsim.modes
         return func
     if name in ("study", "load_study"):

@@ -5,11 +5,14 @@ BLAS libraries' thread counts with threadpoolctl while the wrapper is active.
 """
 from __future__ import annotations
 
+import importlib
+
 import pytest
 from threadpoolctl import threadpool_info, threadpool_limits
 
 import rotorsim
 import rotorsim.analysis
+from rotorsim import registry
 from rotorsim.threads import USER_VARIABLES, blas_limited
 
 
@@ -39,7 +42,8 @@ def probe(monkeypatch):
         return ("result", rig, speed_rpm)
 
     cached = rotorsim.__dict__.pop("modes", None)
-    monkeypatch.setattr(rotorsim.analysis, "modes", modes)
+    # the facade takes the function the registry declares (rotorsim/registry.py)
+    monkeypatch.setattr(importlib.import_module("rotorsim.analysis.modes"), "modes", modes)
     yield seen
     rotorsim.__dict__.pop("modes", None)  # drop the wrapped probe
     if cached is not None:
@@ -76,7 +80,7 @@ def test_an_empty_variable_is_no_setting(no_user_setting, monkeypatch):
 
 def test_every_exported_analysis_is_wrapped_with_its_docstring():
     for name in rotorsim._ANALYSES:
-        api, real = getattr(rotorsim, name), getattr(rotorsim.analysis, name)
+        api, real = getattr(rotorsim, name), registry.analysis(name).load()
         assert api.__wrapped__ is real
         assert api.__doc__ == real.__doc__ and api.__name__ == real.__name__
         assert getattr(rotorsim, name) is api  # wrapped once, then cached

@@ -35,6 +35,12 @@ def attached_values(model) -> tuple:
     return tuple((kind, float(declared[kind])) for kind in MATRIX_OF if kind in declared)
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return tuple((a.station, a.direction, attached_values(a.model) if a.model is not None else ())
+                 for a in rig.actuators)
+
+
 def from_rig(rig, mesh):
     out = []
     for i, a in enumerate(rig.actuators):

@@ -26,6 +26,11 @@ class Bearing:
         return connection_entries(self.coefficient, BEARING_COEFFICIENTS, layout.node_dof_at(self.x), house)
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return rig.bearings
+
+
 def from_rig(rig, mesh):
     return [Bearing(b.name, b.x, b.coefficient, b.housing is not None, f"bearings[{i}]")
             for i, b in enumerate(rig.bearings)]

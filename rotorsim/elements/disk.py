@@ -24,5 +24,10 @@ class Disk:
         return [mass, gyro]
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return rig.disks
+
+
 def from_rig(rig, mesh):
     return [Disk(d.name, d.x, d.mass, d.Ip, d.Id, f"disks[{i}]") for i, d in enumerate(rig.disks)]

@@ -31,6 +31,11 @@ class Housing:
                 *connection_entries(self.coefficient, BEARING_COEFFICIENTS, h, None)]
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return tuple((b.name, b.x, b.housing) for b in rig.bearings if b.housing is not None)
+
+
 def from_rig(rig, mesh):
     return [Housing(b.name, b.x, b.housing.mass, b.housing.coefficient, f"bearings[{i}].housing")
             for i, b in enumerate(rig.bearings) if b.housing is not None]

@@ -46,5 +46,10 @@ class ShaftElements:
         return out
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return (rig.beam, rig.shaft)
+
+
 def from_rig(rig, mesh):
     return [ShaftElements(mesh)]

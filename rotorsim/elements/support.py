@@ -20,5 +20,10 @@ class Support:
         return [d + _OFFSET[f] for f in self.fix]
 
 
+def rig_parts(rig) -> tuple:
+    """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""
+    return rig.supports
+
+
 def from_rig(rig, mesh):
     return [Support(s.x, tuple(s.fix), f"supports[{i}]") for i, s in enumerate(rig.supports)]

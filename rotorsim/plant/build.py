@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..elements import elements_from_rig
-from ..elements.attached import attached_values
+from ..elements import rig_parts as element_parts
 from ..elements.bearing import Bearing
 from ..errors import InputError, Problem
-from ..model.mesh import build_mesh
+from ..model.mesh import build_mesh, component_positions
 from ..model.model import layout_dofs
 from .blocks import (ActuatorBlock, controller_transfer, loops_controller, sensor_block, split_derivative,
                      state_space_controller, timed_controller)
@@ -103,14 +103,12 @@ def build_structure(rig):
 
 def rotor_parts(rig) -> tuple:
     """Everything of ``rig`` the structure, the imbalance and the reduced rotors are made
-    from: the shaft and its parts, where sensors and actuators sit (they place nodes
-    and the reduction's static loads) and what actuators attach to the structure (a moving
-    mass).  Not the controller, the sensors' gains or the actuators' channels: rigs that
+    from: what each element kind declares it is made of (``elements.rig_parts``), where the
+    mesh puts nodes, the imbalance and where sensors and actuators sit (the reduction's static
+    loads).  Not the controller, the sensors' gains or the actuators' channels: rigs that
     differ only there are the same rotor."""
-    return (rig.beam, rig.shaft, rig.disks, rig.bearings, rig.supports, rig.imbalance,
-            tuple(s.station for s in rig.sensors),
-            tuple((a.station, a.direction, attached_values(a.model) if a.model is not None else ())
-                  for a in rig.actuators))
+    return (element_parts(rig), tuple(component_positions(rig)), rig.imbalance,
+            tuple(s.station for s in rig.sensors), tuple((a.station, a.direction) for a in rig.actuators))
 
 
 def build(rig, loop: str | None = None, reuse: Plant | None = None) -> Plant:

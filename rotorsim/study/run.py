@@ -7,6 +7,7 @@ from pathlib import Path
 from .. import budget
 from ..errors import InputError, Problem
 from .case import CaseContext
+from .computes import COMPUTES
 from .engines import batches, dask_workers, default_workers, run_dask, run_local, run_processes
 from .result import StudyResult
 from .sampling import case_count, cases
@@ -16,20 +17,7 @@ from .table import Journal, fingerprint
 
 def case_estimate(plant, compute) -> budget.Estimate:
     """The work of one case: the sum of its computes' estimates (rotorsim/budget.py)."""
-    parts = []
-    for c in compute:
-        p = c.params
-        if c.analysis == "sweep":
-            parts.append(budget.sweep_estimate(plant, p["points"], len(p["at"])))
-        elif c.analysis == "stability":
-            parts.append(budget.stability_estimate(plant, p["points"], p["modes"]))
-        elif c.analysis == "runup":
-            parts.append(budget.runup_estimate(plant, p["from_rpm"], p["to_rpm"], p["duration_s"], p["modes"]))
-        elif c.analysis == "margins":     # as rotorsim.margins checks itself: the grid and its refinements
-            n = 1 if p["speed_rpm"] is not None else p["points"]
-            parts.append(budget.sweep_estimate(plant, n * (p["freq_points"] + 200)))
-        else:
-            parts.append(budget.campbell_estimate(plant, 1, p["count"]))
+    parts = [COMPUTES[c.analysis].estimate(plant, c.params) for c in compute]
     return budget.Estimate(max((e.memory_bytes for e in parts), default=0.0), sum(e.seconds for e in parts),
                            " + ".join(e.work for e in parts))
 

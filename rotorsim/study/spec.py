@@ -29,6 +29,7 @@ from pathlib import Path
 from ..errors import MISSING, InputError, Problem
 from ..rig.overrides import PATH_RULE, parse_key_path
 from ..rig.validate import REQUIRED, Checker, item, join
+from .computes import COMPUTES, MAX_CASES
 
 STUDY_KEYS = ("rig", "vary", "combine", "samples", "sampling", "seed", "compute", "engine", "best")
 COMBINE = ("grid", "paired")
@@ -37,19 +38,9 @@ ENGINES = ("local", "processes", "dask")
 #: each distribution's keys (all required except a truncated normal's one-sided bound)
 DISTRIBUTIONS = {"normal": ("mean", "std"), "uniform": ("low", "high"), "lognormal": ("mean", "std"),
                  "truncated_normal": ("mean", "std", "low", "high")}
-#: each analysis's keys, with None for "required"
-ANALYSES = {
-    "sweep": {"from_rpm": None, "to_rpm": None, "points": None, "avc": "default", "at": ()},
-    "stability": {"from_rpm": None, "to_rpm": None, "points": None, "avc": "default", "modes": "default",
-                  "max_frequency_hz": "default"},
-    "runup": {"from_rpm": None, "to_rpm": None, "duration_s": None, "avc": "default", "modes": 20},
-    "modes": {"speed_rpm": None, "count": 6},
-    # speed_rpm or the range from_rpm/to_rpm/points; the log frequency grid of rotorsim margins
-    "margins": {"speed_rpm": "or the range", "from_rpm": "or speed_rpm", "to_rpm": "or speed_rpm",
-                "points": "or speed_rpm", "from_hz": 1.0, "to_hz": 1.0e4, "freq_points": 401, "delay_s": 0.0},
-}
+#: each analysis's keys, with None for "required" (declared in rotorsim/study/computes.py)
+ANALYSES = {name: c.keys for name, c in COMPUTES.items()}
 ANALYSIS_LIST = "{analysis: " + "|".join(ANALYSES) + ", ...}"
-MAX_CASES = 10_000_000   # before any budget: an expanded list of cases is held in memory
 MAX_STUDY_BYTES = 1 * 2 ** 20
 
 
@@ -239,8 +230,9 @@ def _compute(ck: Checker, entry, path: str) -> Compute | None:
     name = ck.text(entry, "analysis", path, choices=tuple(ANALYSES))
     if name is None:
         return None
-    if name == "margins":
-        return _margins_compute(ck, entry, path)
+    if COMPUTES[name].parse is not None:
+        params = COMPUTES[name].parse(ck, entry, path)
+        return None if params is None else Compute(name, params)
     spec = ANALYSES[name]
     ck.keys(entry, path, ("analysis", *spec))
     before = len(ck.problems)
@@ -272,34 +264,6 @@ def _compute(ck: Checker, entry, path: str) -> Compute | None:
             and name != "runup":
         ck.add(join(path, "to_rpm"), params["to_rpm"], f"a speed above from_rpm ({params['from_rpm']:g})")
     return None if len(ck.problems) > before else Compute(name, params)
-
-
-def _margins_compute(ck: Checker, entry: dict, path: str) -> Compute | None:
-    """``{analysis: margins, speed_rpm: S}`` or ``from_rpm/to_rpm/points``, and the frequency grid."""
-    ck.keys(entry, path, ("analysis", *ANALYSES["margins"]))
-    before = len(ck.problems)
-    ranged = [k for k in ("from_rpm", "to_rpm", "points") if k in entry]
-    params = {"speed_rpm": None, "from_rpm": None, "to_rpm": None, "points": None}
-    if "speed_rpm" in entry and ranged:
-        ck.add(join(path, ranged[0]), entry[ranged[0]], "no speed range beside speed_rpm (one speed, or "
-               "from_rpm/to_rpm/points without speed_rpm)")
-    elif "speed_rpm" in entry:
-        params["speed_rpm"] = ck.number(entry, "speed_rpm", path, ge=0.0)
-    elif not ranged:
-        ck.add(join(path, "speed_rpm"), MISSING, "a speed >= 0 rpm, or the range from_rpm/to_rpm/points")
-    else:
-        params["from_rpm"] = ck.number(entry, "from_rpm", path, ge=0.0)
-        params["to_rpm"] = ck.number(entry, "to_rpm", path, ge=0.0)
-        params["points"] = ck.integer(entry, "points", path, ge=2, le=MAX_CASES)
-        if None not in (params["from_rpm"], params["to_rpm"]) and not params["to_rpm"] > params["from_rpm"]:
-            ck.add(join(path, "to_rpm"), params["to_rpm"], f"a speed above from_rpm ({params['from_rpm']:g})")
-    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0)
-    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0)
-    params["freq_points"] = ck.integer(entry, "freq_points", path, default=401, ge=3, le=MAX_CASES)
-    params["delay_s"] = ck.number(entry, "delay_s", path, default=0.0, ge=0.0)
-    if None not in (params["from_hz"], params["to_hz"]) and not params["to_hz"] > params["from_hz"]:
-        ck.add(join(path, "to_hz"), params["to_hz"], f"a frequency above from_hz ({params['from_hz']:g})")
-    return None if len(ck.problems) > before else Compute("margins", params)
 
 
 def _engine(ck: Checker, value) -> dict:
