@@ -59,7 +59,7 @@ def compute_on(plant, c, prefix: str, judged: bool = False) -> dict:
 
 def run_case(context: CaseContext, index: int, values: dict) -> dict:
     """The row of one case: ``case``, its values, its results, ``status`` and ``warnings``."""
-    import rotorsim
+    from ..plant import build
     from ..rig import rig_from_dict
     row = {"case": index, **values}
     caught = []
@@ -68,8 +68,8 @@ def run_case(context: CaseContext, index: int, values: dict) -> dict:
         # (an in-process Dask cluster) take turns, so each row gets its own warnings
         with _WARNINGS_LOCK, warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            plant = rotorsim.build(rig_from_dict(context.base, context.source, overrides=values),
-                                   reuse=_LAST_PLANT.get("plant"))
+            plant = build(rig_from_dict(context.base, context.source, overrides=values),
+                          reuse=_LAST_PLANT.get("plant"))
             _LAST_PLANT["plant"] = plant
             for c, prefix in zip(context.compute, prefixes(context.compute)):
                 judged = c.analysis == "sweep" and judged_elsewhere(c, context.compute)

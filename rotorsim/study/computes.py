@@ -32,6 +32,7 @@ import numpy as np
 from .. import budget
 from ..columns import slug
 from ..errors import MISSING
+from ..registry import analysis
 from ..rig.validate import join
 
 MAX_CASES = 10_000_000   # before any budget: an expanded list of cases is held in memory
@@ -141,32 +142,30 @@ def _margins_columns(prefix, result) -> dict:
 
 
 def _sweep(plant, p, judged):
-    import rotorsim
-    return rotorsim.sweep(plant, speeds_of(p), at=p["at"], avc=p["avc"], check_stability=not judged)
+    run = analysis("sweep").load()
+    return run(plant, speeds_of(p), at=p["at"], avc=p["avc"], check_stability=not judged)
 
 
 def _stability(plant, p, judged):
-    import rotorsim
-    return rotorsim.stability(plant, speeds_of(p), avc=p["avc"], n_modes=p["modes"],
-                              max_frequency_hz=band_of(p))
+    run = analysis("stability").load()
+    return run(plant, speeds_of(p), avc=p["avc"], n_modes=p["modes"], max_frequency_hz=band_of(p))
 
 
 def _runup(plant, p, judged):
-    import rotorsim
-    return rotorsim.runup(plant, float(p["from_rpm"]), float(p["to_rpm"]), float(p["duration_s"]),
-                          avc=p["avc"], n_modes=p["modes"])
+    run = analysis("runup").load()
+    return run(plant, float(p["from_rpm"]), float(p["to_rpm"]), float(p["duration_s"]), avc=p["avc"],
+               n_modes=p["modes"])
 
 
 def _modes(plant, p, judged):
-    import rotorsim
-    return rotorsim.modes(plant, float(p["speed_rpm"]), count=p["count"])
+    return analysis("modes").load()(plant, float(p["speed_rpm"]), count=p["count"])
 
 
 def _margins(plant, p, judged):
-    import rotorsim
     rpm = [float(p["speed_rpm"])] if p["speed_rpm"] is not None else speeds_of(p)
-    return rotorsim.margins(plant, rpm, freq_hz=np.geomspace(p["from_hz"], p["to_hz"], p["freq_points"]),
-                            delay_s=float(p["delay_s"]))
+    run = analysis("margins").load()
+    return run(plant, rpm, freq_hz=np.geomspace(p["from_hz"], p["to_hz"], p["freq_points"]),
+               delay_s=float(p["delay_s"]))
 
 
 def _margins_estimate(plant, p):

@@ -76,7 +76,8 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
     -------
     StudyResult
     """
-    import rotorsim
+    from ..plant import build
+    from ..rig import load_rig
     from ..rig.loader import read_rig_data
     if not isinstance(spec, StudySpec):
         spec = load_study(spec)
@@ -87,7 +88,7 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         raise InputError([Problem("engine", engine, "one of " + ", ".join(ENGINES), "study")])
     scheduler = scheduler or conf.get("scheduler")
     base, _ = read_rig_data(spec.rig)
-    base_rig = rotorsim.load_rig(spec.rig)      # the base must stand on its own
+    base_rig = load_rig(spec.rig)      # the base must stand on its own
     n = case_count(spec)
     if n > MAX_CASES:
         raise InputError([Problem("vary", n, f"at most {MAX_CASES} cases", spec.source)])
@@ -100,7 +101,7 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
     try:
         n_workers = {"local": 1, "processes": workers or conf.get("workers") or default_workers(),
                      "dask": dask_workers(client) if client is not None else 1}[engine]
-        plant = rotorsim.build(base_rig)
+        plant = build(base_rig)
         check_study_budget(spec, plant, n, n_workers)
         todo = list(enumerate(cases(spec)))
         context = CaseContext(base=base, source=str(spec.rig), compute=spec.compute)
