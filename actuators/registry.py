@@ -31,6 +31,7 @@ BUILTINS = {
     "hydraulic": "actuators.hydraulic:HydraulicActuator",
     "transfer_function": "actuators.transfer_function:TransferFunctionActuator",
     "pusher": "actuators.pusher:Pusher",
+    "magnetic_bearing": "actuators.magnetic_bearing:MagneticBearing",
 }
 
 

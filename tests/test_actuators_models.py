@@ -27,7 +27,13 @@ BUILT = {
         "command": {"num": [2.0, 1.0e-4], "den": [1.0, 2.0e-4, 4.0e-8]},
         "motion": {"num": [-1.0e5], "den": [1.0, 2.0e-4, 4.0e-8]}}, 2),
     "pusher": ("pusher", {"k": 2.0e7, "gain": 5.0e-7}, 0),
+    "magnetic_bearing": ("magnetic_bearing", {
+        "gap": 5.0e-4, "bias_current": 2.0, "pole_area": 3.0e-4, "turns": 100, "pole_angle_deg": 22.5,
+        "amplifier": {"gain": 0.8, "bandwidth_hz": 1500.0}}, 1),
+    "magnetic_bearing_ideal": ("magnetic_bearing", {"ki": 27.86, "ks": 1.1145e5}, 0),
 }
+#: types whose negative stiffness is their physics (rotorsim.rig.actuator_sign)
+NEGATIVE_STIFFNESS = {"magnetic_bearing"}
 
 
 def _union(a, b):
@@ -101,7 +107,10 @@ def test_sign_conventions(key):
     act = build(key)
     hc0, hm0 = act.static_gains()
     assert hc0 > 0, "a positive command pushes"
-    assert hm0 < 0, "a passive actuator resists motion"
+    if BUILT[key][0] in NEGATIVE_STIFFNESS:
+        assert hm0 > 0, "an AMB pulls the rotor the way it moved"
+    else:
+        assert hm0 < 0, "a passive actuator resists motion"
     # the realization's static gains are the transfer functions' at s = 0
     tc, tm = act.transfer(np.array([0.0]))
     assert hc0 == pytest.approx(tc[0].real, rel=1e-9)

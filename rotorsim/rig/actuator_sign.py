@@ -16,6 +16,10 @@ import numpy as np
 from .validate import Checker, join
 
 KEY = "allow_unstable"
+#: built-in types whose negative stiffness is their physics, not a fitting or sign slip:
+#: an active magnetic bearing pulls towards the nearer magnet (ks > 0) by nature and is
+#: only ever run under feedback; with zero command the analyses report the rotor unstable
+NEGATIVE_STIFFNESS_BY_NATURE = {"magnetic_bearing": "actuators.magnetic_bearing"}
 
 
 def split_allow_unstable(ck: Checker, cls, params: dict, path: str):
@@ -31,7 +35,7 @@ def split_allow_unstable(ck: Checker, cls, params: dict, path: str):
 
 def check_motion_sign(ck: Checker, model, params: dict, path: str, allowed: bool) -> bool:
     """Record a problem and return False when the motion channel has negative stiffness."""
-    if allowed:
+    if allowed or _by_nature(model):
         return True
     with np.errstate(all="ignore"):
         # the transfer function at s = 0 exactly (no realization round-off around zero)
@@ -43,3 +47,9 @@ def check_motion_sign(ck: Checker, model, params: dict, path: str, allowed: bool
            f" a negative stiffness on the rotor that can make it unstable with zero command);"
            f" set {join(path, KEY)}: true if that is intended")
     return False
+
+
+def _by_nature(model) -> bool:
+    """The built-in class itself (a plug-in cannot take a built-in's name), not a look-alike."""
+    cls = type(model)
+    return NEGATIVE_STIFFNESS_BY_NATURE.get(getattr(cls, "type_name", None)) == cls.__module__
