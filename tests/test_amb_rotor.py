@@ -1,0 +1,176 @@
+"""A rigid rotor levitated by two magnetic bearings under PD control, against closed forms.
+
+The rotor: a uniform cylinder (a shaft 1000 times stiffer than steel, so its first bending
+mode is far above the bearing modes) with a disk at mid-span, bearings ``[]``, one AMB
+axis in x and y at each end (``a = L / 2`` from the centre), collocated probes of gain
+``g_s``, PD control ``C(s) = kp + kd s`` on each axis.  Each AMB gives
+``F = ki i + ks x`` (Schweitzer & Maslen, *Magnetic Bearings*, 2009, ch. 2), so under
+``i = -gain_amp g_s (kp x + kd x')`` each axis is a spring-damper
+
+    k_eq = ki gain_amp g_s kp - ks        c_eq = ki gain_amp g_s kd
+
+(Schweitzer & Maslen ch. 1.4; the forms ROSS's MagneticBearingElement uses).  The rigid
+body (m, Id about the centre, Ip) then has, with no speed coupling in translation,
+
+    translation:  m s^2 + 2 c_eq s + 2 k_eq = 0            (x and y)
+    tilt:         Id s^2 + 2 a^2 c_eq s + 2 a^2 k_eq = +/- i Ip W s   (gyroscopic pair at speed W)
+
+and with zero command (AVC off) ``m s^2 = 2 ks``: a real pole at ``+sqrt(2 ks / m)``, and
+``+a sqrt(2 ks / Id)`` in tilt.  An imbalance ``U`` at the centre drives translation only:
+``X = U W^2 / (2 k_eq - m W^2 + 2 i c_eq W)``.  Mass properties are written here from the
+cylinder's formulas, not read from the model.
+"""
+import math
+
+import numpy as np
+import pytest
+
+import rotorsim
+from rotorsim.analysis.stability import plant_poles
+from rotorsim.cli import main
+from rotorsim.plant import build
+from rotorsim.rig.loader import rig_from_dict
+
+MU0 = 4e-7 * math.pi
+RHO, L, OD = 7830.0, 0.4, 0.04
+DISK = {"mass": 4.0, "Ip": 0.012, "Id": 0.007}
+GEOMETRY = {"gap": 5.0e-4, "bias_current": 2.0, "pole_area": 3.0e-4, "turns": 100, "pole_angle_deg": 22.5}
+GS, KP, KD, AMP = 1.0e4, 2.0, 0.003, 0.8
+U = 1.0e-5
+
+# the bias linearization by hand (module docstring of actuators.magnetic_bearing)
+_K4 = MU0 * 100 ** 2 * 3.0e-4 * math.cos(math.radians(22.5))
+KI, KS = _K4 * 2.0 / 5.0e-4 ** 2, _K4 * 2.0 ** 2 / 5.0e-4 ** 3
+K_EQ, C_EQ = KI * AMP * GS * KP - KS, KI * AMP * GS * KD
+
+# rigid-body properties of the cylinder plus the disk
+_R = OD / 2
+_MS = RHO * math.pi * _R ** 2 * L
+MASS = _MS + DISK["mass"]
+ID = _MS * (L ** 2 / 12 + _R ** 2 / 4) + DISK["Id"]
+IP = _MS * _R ** 2 / 2 + DISK["Ip"]
+A = L / 2
+
+
+def rig_dict(params=None, controller=True, bandwidth_hz=None):
+    params = dict(GEOMETRY if params is None else params)
+    params["amplifier"] = {"gain": AMP} if bandwidth_hz is None else {"gain": AMP, "bandwidth_hz": bandwidth_hz}
+    sensors, actuators, loops = [], [], []
+    for end, x in (("1", 0.0), ("2", L)):
+        for d in ("x", "y"):
+            sensors.append({"name": f"p{end}{d}", "x": x, "direction": d, "gain": GS})
+            actuators.append({"name": f"m{end}{d}", "type": "magnetic_bearing", "x": x, "direction": d,
+                              "params": params})
+            loops.append({"sensor": f"p{end}{d}", "actuator": f"m{end}{d}"})
+    data = {
+        "name": "rigid rotor on two AMBs",
+        "materials": {"stiff": {"E": 2.07e14, "nu": 0.29, "rho": RHO}},
+        "shaft": [{"length": L, "od": OD, "material": "stiff", "elements": 4}],
+        "disks": [{"name": "d", "x": L / 2, **DISK}],
+        "bearings": [],
+        "imbalance": [{"x": L / 2, "amount": U, "phase_deg": 0.0}],
+        "sensors": sensors, "actuators": actuators,
+    }
+    if controller:
+        data["controller"] = {"type": "pd", "kp": KP, "kd": KD, "loops": loops}
+    return data
+
+
+def load(**kw):
+    return rig_from_dict(rig_dict(**kw))
+
+
+def rigid_poles(speed_rpm=0.0, bandwidth_hz=None):
+    """Closed-form rigid-body poles: translation twice (x, y), tilt as a gyroscopic pair."""
+    w = speed_rpm * 2 * math.pi / 60
+    if bandwidth_hz is None:
+        trans = np.roots([MASS, 2 * C_EQ, 2 * K_EQ])
+        tilt = np.concatenate([np.roots([ID, 2 * A ** 2 * C_EQ - sgn * 1j * IP * w, 2 * A ** 2 * K_EQ])
+                               for sgn in (1, -1)])
+        return np.concatenate([trans, trans, tilt])
+    # (m s^2 - 2 ks)(1 + s / wb) + 2 ki gain g_s (kp + kd s) = 0, the amplifier's lag included
+    wb = 2 * math.pi * bandwidth_hz
+    g = KI * AMP * GS
+    out = []
+    for mass, arm in ((MASS, 1.0), (ID, A ** 2)):
+        cubic = np.polyadd(np.polymul([mass, 0.0, -2 * arm * KS], [1 / wb, 1.0]), [2 * arm * g * KD, 2 * arm * g * KP])
+        out += [np.roots(cubic)] * 2
+    return np.concatenate(out)
+
+
+def assert_poles_found(want, got, rtol):
+    got = list(got)
+    for p in want:
+        k = int(np.argmin([abs(q - p) for q in got]))
+        assert abs(got[k] - p) <= rtol * abs(p), (p, got[k])
+        got.pop(k)
+
+
+def test_the_hand_constants_are_the_issue_numbers():
+    # the numbers of the issue's example (and of ROSS's forms for these parameters)
+    assert KI == pytest.approx(27.86, rel=1e-3) and KS == pytest.approx(1.1145e5, rel=1e-3)
+
+
+@pytest.mark.parametrize("speed_rpm", [0.0, 20000.0])
+def test_closed_loop_poles_are_the_rigid_rotor_on_k_eq_c_eq(speed_rpm):
+    poles = plant_poles(build(load(), loop="closed"), speed_rpm)
+    want = rigid_poles(speed_rpm)
+    low = poles[np.abs(poles) < 5 * np.max(np.abs(want))]
+    assert low.size == want.size, "the rigid-body poles only, the shaft's bending far above"
+    assert_poles_found(want, low, 1e-4)
+
+
+def test_amplifier_bandwidth_adds_its_lag_to_the_loop():
+    poles = plant_poles(build(load(bandwidth_hz=300.0), loop="closed"), 0.0)
+    want = rigid_poles(0.0, bandwidth_hz=300.0)
+    low = poles[np.abs(poles) < 5 * np.max(np.abs(want))]
+    assert low.size == want.size
+    assert_poles_found(want, low, 1e-4)
+
+
+def test_avc_off_the_rotor_is_unstable_with_the_negative_stiffness_pole():
+    rig = load()
+    poles = plant_poles(build(rig, loop="open"), 0.0)
+    real = np.sort(poles.real[np.abs(poles.imag) < 1e-6 * np.abs(poles)])[::-1]
+    # translation (x, y) and tilt (x, y): four real right-half-plane poles, nothing else growing
+    trans, tilt = math.sqrt(2 * KS / MASS), A * math.sqrt(2 * KS / ID)
+    assert np.sum(poles.real > 1e-6 * np.max(np.abs(poles))) == 4
+    np.testing.assert_allclose(real[:4], sorted([trans, trans, tilt, tilt], reverse=True), rtol=1e-5)
+    result = rotorsim.stability(rig, np.linspace(0, 10000, 5), avc=False)
+    assert not result.stable and result.unstable_ranges == [(0.0, 10000.0)]
+    assert rotorsim.stability(rig, np.linspace(0, 10000, 5), avc=True).stable
+
+
+def test_imbalance_response_is_the_translational_closed_form():
+    speeds = np.linspace(500.0, 20000.0, 20)
+    res = rotorsim.sweep(load(), speeds, avc=True, refine=False)
+    node = int(np.argmin(np.abs(res.node_positions - L / 2)))
+    w = speeds * 2 * math.pi / 60
+    want = U * w ** 2 / (2 * K_EQ - MASS * w ** 2 + 2j * C_EQ * w)
+    np.testing.assert_allclose(np.abs(res.node_x[:, node]), np.abs(want), rtol=1e-4)
+    np.testing.assert_allclose(np.abs(res.node_y[:, node]), np.abs(want), rtol=1e-4)
+    # the phase lag of a spring-damper: 0 well below resonance, towards 180 deg above
+    lag = np.angle(res.node_x[:, node] / want)
+    assert np.max(np.abs(np.angle(np.exp(1j * (lag - lag[0]))))) < 1e-4
+
+
+@pytest.mark.filterwarnings("ignore:a peak near")   # a coarse grid on purpose
+def test_geometry_and_constants_give_the_same_rotor():
+    constants = {"ki": KI, "ks": KS}
+    speeds = np.linspace(500.0, 20000.0, 7)
+    a = rotorsim.sweep(load(), speeds, avc=True, refine=False)
+    b = rotorsim.sweep(load(params=constants), speeds, avc=True, refine=False)
+    np.testing.assert_allclose(b.node_x, a.node_x, rtol=1e-10)
+    pa = np.sort_complex(plant_poles(build(load(), loop="open"), 3000.0))
+    pb = np.sort_complex(plant_poles(build(load(params=constants), loop="open"), 3000.0))
+    np.testing.assert_allclose(pb, pa, rtol=1e-9)
+
+
+def test_stability_cli_names_the_unstable_range_with_avc_off(tmp_path, capsys):
+    import yaml
+    path = tmp_path / "amb.yaml"
+    path.write_text(yaml.safe_dump(rig_dict()))
+    assert main(["stability", str(path), "--avc", "off", "--from-rpm", "0", "--to-rpm", "6000",
+                 "--points", "4"]) == 0
+    out = capsys.readouterr().out
+    assert "AVC off" in out and "UNSTABLE from 0 to 6000 rpm" in out
