@@ -45,10 +45,13 @@ class ActuatorReport:
             mag, ph = bode(h)
             channels.append({"input": label, "output": "force", "magnitude": mag.tolist(),
                              "phase_deg": ph.tolist()})
-        return {"name": self.name, "type": self.type_name, "order": self.order,
-                "poles": [{"frequency_hz": p.frequency_hz, "damping_ratio": p.damping_ratio}
-                          for p in self.poles],
-                "frequency_hz": self.f_hz.tolist(), "channels": channels}
+        out = {"name": self.name, "type": self.type_name, "order": self.order,
+               "poles": [{"frequency_hz": p.frequency_hz, "damping_ratio": p.damping_ratio}
+                         for p in self.poles],
+               "frequency_hz": self.f_hz.tolist(), "channels": channels}
+        if self.type_name == "magnetic_bearing":
+            out["magnetic_bearing"] = magnetic_bearing_data(self.model)
+        return out
 
     def csv_table(self):
         from rotorsim.lti import bode
@@ -66,6 +69,8 @@ class ActuatorReport:
         lines.append("poles:" if self.poles else "poles: none (static device)")
         for p in self.poles:
             lines.append(f"  {p.frequency_hz:12.6g} Hz   damping ratio {p.damping_ratio:.5g}")
+        if self.type_name == "magnetic_bearing":
+            lines += magnetic_bearing_lines(magnetic_bearing_data(self.model))
         for lo, hi in self.active:
             lines.append(f"note: with zero command it feeds power into the station between"
                          f" {lo:.4g} and {hi:.4g} Hz (not passive there)")
@@ -77,6 +82,41 @@ class ActuatorReport:
             ("force / command", "N/V", [(self.name, self.hc, None)]),
             ("force / motion", "N/m", [(self.name, self.hm, None)]),
         ], title=f"actuator {self.name} ({self.type_name})")
+
+
+def magnetic_bearing_data(model) -> dict:
+    """What an AMB axis adds to the report: its bias constants, amplifier and limits (SI)."""
+    return {"ki_n_per_a": model.ki, "ks_n_per_m": model.ks,
+            "amplifier_gain_a_per_v": model.amplifier_gain,
+            "amplifier_bandwidth_hz": model.bandwidth_hz, "bias_current_a": model.bias_current,
+            "current_limit_a": model.current_limit, "geometry": model.geometry,
+            "load_capacity": model.load_capacity(), "coil": model.coil_limits()}
+
+
+def magnetic_bearing_lines(d: dict) -> list[str]:
+    amp = ("ideal" if d["amplifier_bandwidth_hz"] is None else
+           f"first order, bandwidth {d['amplifier_bandwidth_hz']:.6g} Hz")
+    lines = [f"magnetic bearing: ki {d['ki_n_per_a']:.6g} N/A (force per control current), "
+             f"ks {d['ks_n_per_m']:.6g} N/m (negative stiffness: force along the displacement)",
+             f"  amplifier {d['amplifier_gain_a_per_v']:.6g} A/V, {amp}; force/command = ki gain"
+             " / (1 + s/w_b), force/motion = +ks"]
+    if d["bias_current_a"] is not None:
+        lines.append(f"  bias current {d['bias_current_a']:.6g} A")
+    cap = d["load_capacity"]
+    if cap is None:
+        lines.append("  load capacity: not given (no current_limit_a)")
+    else:
+        lines.append(f"  load capacity at the centre: {cap['linear_n']:.6g} N linear (control current"
+                     f" {cap['control_current_a']:.6g} A = min(i_max - i0, i0)), {cap['saturated_n']:.6g} N"
+                     f" with one coil at i_max = {d['current_limit_a']:.6g} A and the other off")
+    coil = d["coil"]
+    if coil is not None:
+        bw = coil["power_bandwidth_hz"]
+        lines.append(f"  coil: force slew limit {coil['force_slew_n_per_s']:.6g} N/s; capacity current"
+                     + (f" available up to {bw:.6g} Hz (power bandwidth)" if bw is not None else
+                        (" not reachable even at DC from this supply" if cap is not None else
+                         " (power bandwidth needs current_limit_a)")))
+    return lines
 
 
 def run(args: argparse.Namespace) -> int:

@@ -68,6 +68,7 @@ def report(rig, source: str) -> dict:
         "passive_with_actuators": None if rig.actuators else bare,
         "actuator_active_bands_hz": _active_bands(rig),
         **_masses_and_loads(rig),
+        "amb_static_loads": _amb_static(rig),
         "unit_warnings": unit_warnings(rig),
     }
 
@@ -88,6 +89,37 @@ def _masses_and_loads(rig) -> dict:
     return {"total_mass_kg": shaft + disks, "shaft_mass_kg": shaft, "disk_mass_kg": disks,
             "bearing_static_loads_kg": loads,
             "bearing_static_loads_n": None if loads is None else {k: v * GRAVITY for k, v in loads.items()}}
+
+
+def _amb_static(rig):
+    """Each magnetic bearing's share of the weight at rest (:mod:`rotorsim.analysis.levitation`);
+    ``{}`` without AMBs, None when the plant cannot be built or the rotor is not held."""
+    from ..analysis.levitation import AMB_TYPE, amb_static_loads
+    from ..errors import InputError
+    from ..plant import build
+
+    if not any(a.type == AMB_TYPE for a in rig.actuators):
+        return {}
+    try:
+        return amb_static_loads(build(rig))
+    except (InputError, ValueError, RuntimeError):
+        return None
+
+
+def _amb_lines(data: dict) -> list[str]:
+    loads = data["amb_static_loads"]
+    if loads is None:
+        return ["  magnetic bearings at rest: not determined (bearings and AMB axes do not hold the rotor)"]
+    lines = []
+    for name, d in (loads or {}).items():
+        text = (f"  AMB {name} at rest (integral action, station centred): load {d['load_n']:.4g} N, "
+                f"static control current {d['static_current_a']:.4g} A")
+        if d["capacity_n"] is not None:
+            text += f", capacity {d['capacity_n']:.4g} N, margin {d['margin_n']:.4g} N"
+            if d["margin_n"] < 0:
+                text += " (OVERLOADED: the weight share exceeds the linear load capacity)"
+        lines.append(text)
+    return lines
 
 
 def _stability_lines(data: dict, path: str) -> list[str]:
@@ -135,6 +167,8 @@ def run(args) -> int:
     if loads:
         print("  static bearing loads (gravity along -y): " + ", ".join(
             f"{b} {n:.4g} N ({data['bearing_static_loads_kg'][b]:.4g} kg)" for b, n in loads.items()))
+    if data["amb_static_loads"] != {}:
+        print("\n".join(_amb_lines(data)))
     import warnings
     for w in data["unit_warnings"]:
         warnings.warn(w + " (the rig is accepted as written)", RuntimeWarning)
