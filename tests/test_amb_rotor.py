@@ -174,3 +174,21 @@ def test_stability_cli_names_the_unstable_range_with_avc_off(tmp_path, capsys):
                  "--points", "4"]) == 0
     out = capsys.readouterr().out
     assert "AVC off" in out and "UNSTABLE from 0 to 6000 rpm" in out
+
+
+def test_shipped_amb_jeffcott_is_near_its_rigid_closed_forms():
+    """rigs/amb_jeffcott.yaml's comments: rigid-rotor forms, within the shaft's flexibility."""
+    rig = rotorsim.load_rig("rigs/amb_jeffcott.yaml")
+    rho, length, r = 7830.0, 0.4, 0.02
+    ro, ri, w = 0.075, 0.02, 0.03
+    ms, md = rho * math.pi * r ** 2 * length, rho * math.pi * (ro ** 2 - ri ** 2) * w
+    m = ms + md
+    Id = ms * (length ** 2 / 12 + r ** 2 / 4) + md / 12 * (3 * (ro ** 2 + ri ** 2) + w ** 2)
+    k, c, a = KI * 1e4 * 2.0 - KS, KI * 1e4 * 0.003, 0.2
+    want = np.concatenate([np.roots([m, 2 * c, 2 * k]), np.roots([Id, 2 * a ** 2 * c, 2 * a ** 2 * k])])
+    poles = plant_poles(build(rig, loop="closed"), 0.0)
+    for p in want:
+        assert np.min(np.abs(poles - p)) < 0.02 * abs(p)     # the shaft bends: 1 % here
+    open_poles = plant_poles(build(rig, loop="open"), 0.0)
+    np.testing.assert_allclose(np.sort(open_poles.real)[-4:],
+                               [math.sqrt(2 * KS / m)] * 2 + [a * math.sqrt(2 * KS / Id)] * 2, rtol=1e-2)
