@@ -192,3 +192,24 @@ def test_shipped_amb_jeffcott_is_near_its_rigid_closed_forms():
     open_poles = plant_poles(build(rig, loop="open"), 0.0)
     np.testing.assert_allclose(np.sort(open_poles.real)[-4:],
                                [math.sqrt(2 * KS / m)] * 2 + [a * math.sqrt(2 * KS / Id)] * 2, rtol=1e-2)
+
+
+def test_modes_of_a_bearingless_rotor_are_free_free():
+    """`modes` gives the bare rotor's modes: without bearings, rigid-body modes at ~0 Hz and
+    the free-free bending modes; Euler-Bernoulli free-free beam: (beta L)^2 sqrt(EI / (rho A L^4))
+    with beta L = 4.73004, 7.85320 (Blevins, Formulas for Natural Frequency, table 8-1)."""
+    data = rig_dict()
+    length, od, E = 1.0, 0.02, 2.07e11
+    data.update(beam="euler", disks=[], imbalance=[],
+                materials={"steel": {"E": E, "nu": 0.29, "rho": RHO}},
+                shaft=[{"length": length, "od": od, "material": "steel", "elements": 40}])
+    for entry in data["sensors"] + data["actuators"]:
+        entry["x"] = min(entry["x"], length)
+    res = rotorsim.modes(rig_from_dict(data), 0.0, count=8)
+    f = np.asarray(res.frequency_hz)
+    rigid, bending = f[f < 1.0], f[f >= 1.0]
+    assert rigid.size == 4 and np.all(rigid < 1e-2)
+    EI, rhoA = E * math.pi * od ** 4 / 64, RHO * math.pi * od ** 2 / 4
+    want = [bl ** 2 * math.sqrt(EI / (rhoA * length ** 4)) / (2 * math.pi) for bl in (4.73004, 7.85320)]
+    np.testing.assert_allclose(bending[[0, 2]], want, rtol=1e-5)
+    np.testing.assert_allclose(bending[[1, 3]], want, rtol=1e-5)     # x and y

@@ -69,6 +69,21 @@ def system_at(mats: GlobalMatrices, speed_rpm: float):
     return mats.mass_at(speed_rpm), C + speed_rpm * RPM * mats.G, K
 
 
+#: a pivot this small against the largest is round-off of an exactly singular matrix
+#: (the rigid-body modes of a rotor without bearings, levitated by actuators alone)
+SINGULAR_PIVOT = 1e-13
+
+
+def _shifted_lu(S, bw) -> BandLU:
+    """``BandLU(S)``, refusing (LinAlgError) one that LAPACK factors only through round-off:
+    a free-free stiffness gives pivots of ~eps of the largest instead of exactly zero."""
+    lu = BandLU(S, bw)
+    pivots = np.abs(lu.lu[2 * bw])
+    if not np.min(pivots) > SINGULAR_PIVOT * np.max(pivots):
+        raise np.linalg.LinAlgError("numerically singular band matrix")
+    return lu
+
+
 def _dense_modes(M, D, K, bw, sigma=0.0):
     """Every mode, from the dense shift-inverted pencil ``mu = 1 / (lambda - sigma)``.
 
@@ -79,7 +94,7 @@ def _dense_modes(M, D, K, bw, sigma=0.0):
     """
     n = M.shape[1]
     try:
-        lu = BandLU(K + sigma * D + sigma**2 * M, bw)
+        lu = _shifted_lu(K + sigma * D + sigma**2 * M, bw)
     except np.linalg.LinAlgError:
         # singular stiffness (a free-free rotor): shift off the rigid-body modes
         scale = np.sqrt(np.max(np.abs(K[bw])) / np.max(np.abs(M[bw])))
@@ -112,7 +127,7 @@ def _sparse_modes(M, D, K, bw, count, sigma=0.0):
     Ms, Ds = band_to_sparse(M, bw), band_to_sparse(D, bw)
     S = K + sigma * D + sigma**2 * M
     try:
-        lu = BandLU(S, bw)
+        lu = _shifted_lu(S, bw)
     except np.linalg.LinAlgError:
         # singular stiffness (a free-free rotor): shift off the rigid-body modes
         scale = np.sqrt(np.max(np.abs(K[bw])) / np.max(np.abs(M[bw])))
