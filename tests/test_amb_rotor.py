@@ -213,3 +213,33 @@ def test_modes_of_a_bearingless_rotor_are_free_free():
     want = [bl ** 2 * math.sqrt(EI / (rhoA * length ** 4)) / (2 * math.pi) for bl in (4.73004, 7.85320)]
     np.testing.assert_allclose(bending[[0, 2]], want, rtol=1e-5)
     np.testing.assert_allclose(bending[[1, 3]], want, rtol=1e-5)     # x and y
+
+
+@pytest.mark.parametrize("integral", [0.0, 300.0])
+def test_pid_as_a_transfer_function_carries_a_static_load_without_offset(integral):
+    """docs/actuators.md's PID, C(s) = kp + ki_c/s + kd s/(1 + tau s), as a transfer_function
+    controller; a force at the centre moves the rigid rotor by F / (m s^2 + 2 (ki g_s C(s) - ks)):
+    a PD offset 1 / (2 k_eq) at DC, none with the integral term."""
+    tau = 1 / (2 * math.pi * 2000.0)
+    data = rig_dict()
+    loops = data["controller"]["loops"]
+    data["controller"] = {"type": "transfer_function", "loops": loops,
+                          "num": [integral, KP + integral * tau, KP * tau + KD] if integral else
+                          [KP, KP * tau + KD],
+                          "den": [0.0, 1.0, tau] if integral else [1.0, tau]}
+    f = np.array([1e-3, 0.1, 3.0, 10.0])   # well below the bending modes: quasi-static bending
+    h = rotorsim.frequency_response(rig_from_dict(data), 0.0, f"x={L / 2}:y", f"x={L / 2}:y", f).value
+    s = 2j * math.pi * f
+    C = KP + integral / s + KD * s / (1 + tau * s)
+    want = 1 / (MASS * s ** 2 + 2 * (KI * AMP * GS * C - KS))
+    # plus the stiff shaft's own static bending between the two AMBs (Timoshenko, centre load,
+    # kappa = 6 (1 + nu) / (7 + 6 nu)): what remains once the integrator has centred the ends
+    E, nu = 2.07e14, 0.29
+    area, inertia = math.pi * OD ** 2 / 4, math.pi * OD ** 4 / 64
+    kappa = 6 * (1 + nu) / (7 + 6 * nu)
+    bending = L ** 3 / (48 * E * inertia) + L / (4 * kappa * E / (2 * (1 + nu)) * area)
+    np.testing.assert_allclose(h, want + bending, rtol=1e-4)
+    if integral:
+        assert abs(h[0]) < 1e-4 / (2 * K_EQ)      # no offset at rest
+    else:
+        assert abs(h[0]) == pytest.approx(1 / (2 * (KI * AMP * GS * KP - KS)), rel=1e-4)

@@ -194,3 +194,19 @@ def test_actuator_cli_prints_the_amb_numbers_with_units(tmp_path, capsys):
     d = json.loads(capsys.readouterr().out)["magnetic_bearing"]
     assert d["ki_n_per_a"] == pytest.approx(27.8636, rel=1e-5)
     assert d["load_capacity"]["linear_n"] == pytest.approx(2 * d["ki_n_per_a"])
+
+
+def test_the_docs_example_loads_as_written(tmp_path, capsys):
+    import re
+    from pathlib import Path
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "actuators.md").read_text()
+    section = doc[doc.index("### Magnetic bearing"):doc.index("## Numerics: realizations")]
+    (block,) = re.findall(r"```yaml\n(.*?)```", section, flags=re.S)
+    data = yaml.safe_load(open("rigs/amb_jeffcott.yaml"))
+    data["actuators"] = yaml.safe_load(block)["actuators"]
+    data["controller"]["loops"] = [{"sensor": "p1x", "actuator": "m1x"}]
+    path = tmp_path / "doc.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["actuator", str(path), "m1x", "--freq-hz", "10"]) == 0
+    out = capsys.readouterr().out
+    assert "ki 27.8636 N/A" in out and "bandwidth 2000 Hz" in out and "power bandwidth" in out
