@@ -210,3 +210,24 @@ def test_the_docs_example_loads_as_written(tmp_path, capsys):
     assert main(["actuator", str(path), "m1x", "--freq-hz", "10"]) == 0
     out = capsys.readouterr().out
     assert "ki 27.8636 N/A" in out and "bandwidth 2000 Hz" in out and "power bandwidth" in out
+
+
+def test_an_amb_on_a_housing_carries_that_bearings_reaction(tmp_path, capsys):
+    data = yaml.safe_load(open("rigs/amb_jeffcott.yaml"))
+    data["disks"][0]["x"] = 0.3
+    data["bearings"] = [{"name": "b1", "x": 0.0, "kxx": 2e7, "kyy": 2e7},
+                        {"name": "b2", "x": 0.4, "kxx": 2e7, "kyy": 2e7,
+                         "housing": {"mass": 5.0, "kxx": 1e6, "kyy": 1e6, "cxx": 500.0, "cyy": 500.0}}]
+    amb = dict(data["actuators"][0], name="h2y", direction="y", on="housing:b2")
+    del amb["x"]
+    data["actuators"] = [amb]
+    data["sensors"] = [{"name": "h", "on": "housing:b2", "direction": "y", "gain": 1.0e4}]
+    data["controller"]["loops"] = [{"sensor": "h", "actuator": "h2y"}]
+    path = tmp_path / "housing.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["check", str(path), "--json"]) == 0          # no allow_unstable needed
+    d = json.loads(capsys.readouterr().out)
+    g = 9.80665
+    # the housing held at its centre: the shaft on two supports, b2's reaction through it
+    r2 = d["shaft_mass_kg"] * g / 2 + d["disk_mass_kg"] * g * 0.3 / 0.4
+    assert d["amb_static_loads"]["h2y"]["load_n"] == pytest.approx(r2, rel=1e-9)

@@ -3,7 +3,8 @@
 A controller with integral action holds each AMB's station at the centre of its gap at
 rest, whatever the load, so statically every ``magnetic_bearing`` axis is a point
 constraint ``v_a q = 0`` on its station.  With the rotor's stiffness ``K`` (shaft and
-bearings, at rest) and gravity along -y, ``f = -g M e_y``::
+bearings, at rest) and gravity along -y on the shaft and disks, ``f = -g M e_y`` (a
+housing's own weight is left to its mount, as in the bearing loads)::
 
     [ K   V^T ] [ q ]   [ f ]
     [ V   0   ] [ l ] = [ 0 ]        the AMB forces on their stations: F = -l

@@ -109,8 +109,12 @@ def _amb_static(rig):
 def _amb_lines(data: dict) -> list[str]:
     loads = data["amb_static_loads"]
     if loads is None:
-        return ["  magnetic bearings at rest: not determined (bearings and AMB axes do not hold the rotor)"]
+        return ["  magnetic bearings at rest: not determined (bearings and AMB axes do not hold the rotor "
+                "at rest)"]
     lines = []
+    if not data["bearings"] and not data["supports"]:
+        lines.append("  no bearings: the rotor is held by its magnetic bearings alone (their negative "
+                     "stiffness makes it unstable with zero command)")
     for name, d in (loads or {}).items():
         text = (f"  AMB {name} at rest (integral action, station centred): load {d['load_n']:.4g} N, "
                 f"static control current {d['static_current_a']:.4g} A")
