@@ -3,8 +3,10 @@
 Two opposed electromagnets (one pole pair each, poles at ``pole_angle_deg`` to the axis)
 driven in the differential mode: currents ``i0 + ic`` and ``i0 - ic``, air gaps
 ``g0 - x`` and ``g0 + x``.  Each magnet pulls with ``k i^2 / g^2``, ``k = mu0 n^2 A
-cos(alpha) / 4`` (Schweitzer & Maslen, *Magnetic Bearings*, Springer 2009, ch. 2,
-Eqs. 2.30 and 2.41-2.44), so the axis force is::
+cos(alpha) / 4`` (G. Schweitzer, E. H. Maslen (eds.), *Magnetic Bearings: Theory, Design,
+and Application to Rotating Machinery*, Springer 2009: the magnet force and its bias
+linearization; the reference ROSS cites for its ``MagneticBearingElement``), so the axis
+force is::
 
     F(ic, x) = k [ (i0 + ic)^2 / (g0 - x)^2 - (i0 - ic)^2 / (g0 + x)^2 ]
 
@@ -102,6 +104,10 @@ class MagneticBearing(Actuator):
         elif given:
             ki = ck.number("ki", gt=0.0)
             ks = ck.number("ks", ge=0.0)
+        elif not shape and "bias_current" not in p:
+            ck.add("", dict(p), "the constants ki (N/A) and ks (N/m), or the geometry "
+                   + ", ".join(GEOMETRY_KEYS))
+            ki = ks = None
         else:
             geometry = {"gap": ck.number("gap", gt=0.0), "bias_current": ck.number("bias_current", gt=0.0),
                         "pole_area": ck.number("pole_area", gt=0.0), "turns": ck.number("turns", gt=0.0),

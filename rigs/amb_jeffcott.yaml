@@ -4,7 +4,7 @@
 # one magnetic_bearing axis in x and y at each end (a = 0.2 m from the centre), each read by
 # a collocated probe and closed by its own PD loop. docs/actuators.md has the AMB model.
 #
-# AMB (Schweitzer & Maslen, Magnetic Bearings, 2009, ch. 2; the forms of ROSS's
+# AMB (Schweitzer & Maslen, Magnetic Bearings, Springer 2009; the forms of ROSS's
 # MagneticBearingElement), differential pair at its bias:
 #   ki = mu0 n^2 A i0 cos(alpha) / g0^2   = 27.86 N/A
 #   ks = mu0 n^2 A i0^2 cos(alpha) / g0^3 = 1.1145e5 N/m  (negative stiffness: F = ki i + ks x)

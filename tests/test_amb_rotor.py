@@ -4,12 +4,12 @@ The rotor: a uniform cylinder (a shaft 1000 times stiffer than steel, so its fir
 mode is far above the bearing modes) with a disk at mid-span, bearings ``[]``, one AMB
 axis in x and y at each end (``a = L / 2`` from the centre), collocated probes of gain
 ``g_s``, PD control ``C(s) = kp + kd s`` on each axis.  Each AMB gives
-``F = ki i + ks x`` (Schweitzer & Maslen, *Magnetic Bearings*, 2009, ch. 2), so under
+``F = ki i + ks x`` (Schweitzer & Maslen, *Magnetic Bearings*, Springer 2009), so under
 ``i = -gain_amp g_s (kp x + kd x')`` each axis is a spring-damper
 
     k_eq = ki gain_amp g_s kp - ks        c_eq = ki gain_amp g_s kd
 
-(Schweitzer & Maslen ch. 1.4; the forms ROSS's MagneticBearingElement uses).  The rigid
+(the forms ROSS's MagneticBearingElement uses).  The rigid
 body (m, Id about the centre, Ip) then has, with no speed coupling in translation,
 
     translation:  m s^2 + 2 c_eq s + 2 k_eq = 0            (x and y)

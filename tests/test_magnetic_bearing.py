@@ -1,7 +1,7 @@
 """The ``magnetic_bearing`` actuator: its bias linearization, limits, CLI output, statics, refusals.
 
 References written here, not taken from the module: the differential-pair force law of
-Schweitzer & Maslen, *Magnetic Bearings* (Springer 2009), ch. 2 (two magnets ``k i^2 /
+Schweitzer & Maslen, *Magnetic Bearings* (Springer 2009) (two magnets ``k i^2 /
 g^2``, ``k = mu0 n^2 A cos(alpha) / 4``, currents ``i0 +- ic``, gaps ``g0 -+ x``),
 differentiated numerically; the coil voltage ``R i + L di/dt``; and the statics of a beam
 on two point supports.
@@ -231,3 +231,10 @@ def test_an_amb_on_a_housing_carries_that_bearings_reaction(tmp_path, capsys):
     # the housing held at its centre: the shaft on two supports, b2's reaction through it
     r2 = d["shaft_mass_kg"] * g / 2 + d["disk_mass_kg"] * g * 0.3 / 0.4
     assert d["amb_static_loads"]["h2y"]["load_n"] == pytest.approx(r2, rel=1e-9)
+
+
+def test_neither_form_is_one_clear_problem():
+    with pytest.raises(InputError) as err:
+        make({"amplifier": {"gain": 1.0}}, key_path="actuators[2].params")
+    (p,) = err.value.problems
+    assert p.key_path == "actuators[2].params" and "ki" in p.expected and "gap" in p.expected
