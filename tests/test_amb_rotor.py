@@ -243,3 +243,11 @@ def test_pid_as_a_transfer_function_carries_a_static_load_without_offset(integra
         assert abs(h[0]) < 1e-4 / (2 * K_EQ)      # no offset at rest
     else:
         assert abs(h[0]) == pytest.approx(1 / (2 * (KI * AMP * GS * KP - KS)), rel=1e-4)
+
+
+def test_sweep_and_runup_with_avc_off_say_the_loop_is_unstable():
+    rig = load()
+    with pytest.warns(RuntimeWarning, match=r"closed loop \(AVC off\) is unstable"):
+        rotorsim.sweep(rig, np.linspace(0.0, 6000.0, 7), avc=False, refine=False)
+    with pytest.warns(RuntimeWarning, match="unstable"):
+        rotorsim.runup(rig, 0.0, 3000.0, 0.2, avc=False)
