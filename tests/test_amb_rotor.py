@@ -251,3 +251,34 @@ def test_sweep_and_runup_with_avc_off_say_the_loop_is_unstable():
         rotorsim.sweep(rig, np.linspace(0.0, 6000.0, 7), avc=False, refine=False)
     with pytest.warns(RuntimeWarning, match="unstable"):
         rotorsim.runup(rig, 0.0, 3000.0, 0.2, avc=False)
+
+
+@pytest.mark.parametrize("integral", [False, True])
+def test_check_gives_the_pd_offset_and_current_at_rest(tmp_path, capsys, integral):
+    """A PD holds the rigid rotor off centre by x = -m g / (2 k_eq); its current then carries
+    the weight share and the negative stiffness, (m g / 2 - ks x) / ki; a PID centres it."""
+    import json
+
+    import yaml
+    data = rig_dict()
+    if integral:
+        loops = data["controller"]["loops"]
+        tau, ki_c = 1e-4, 50.0    # kp + ki_c / s + kd s / (1 + tau s)
+        data["controller"] = {"type": "transfer_function", "num": [ki_c, KP + ki_c * tau, KP * tau + KD],
+                              "den": [0.0, 1.0, tau], "loops": loops}
+    path = tmp_path / "amb.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["check", str(path), "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    g = 9.80665
+    share = MASS * g / 2
+    assert d["amb_static_loads"]["m2y"]["load_n"] == pytest.approx(share, rel=1e-9)
+    assert d["amb_static_loads"]["m2y"]["static_current_a"] == pytest.approx(share / KI, rel=1e-9)
+    if integral:
+        assert d["amb_controller_offsets"] is None
+        return
+    off = d["amb_controller_offsets"]["m2y"]
+    x = -share / K_EQ
+    assert off["offset_m"] == pytest.approx(x, rel=1e-4)
+    assert off["current_a"] == pytest.approx((share - KS * x) / KI, rel=1e-4)
+    assert d["amb_controller_offsets"]["m1x"]["offset_m"] == 0.0

@@ -155,7 +155,7 @@ def test_an_amb_on_a_supported_dof_is_refused(tmp_path, capsys):
 def test_the_shipped_rig_is_accepted_without_allow_unstable(capsys):
     assert main(["check", "rigs/amb_jeffcott.yaml"]) == 0
     out = capsys.readouterr().out
-    assert "AMB m1y at rest" in out and "margin" in out
+    assert "AMB m1y at rest, centred" in out and "margin" in out and "off centre by -85.7 um" in out
 
 
 @pytest.mark.parametrize("disk_x", [0.2, 0.3])

@@ -11,9 +11,10 @@ housing's own weight is left to its mount, as in the bearing loads)::
 
 At the centre ``x = 0`` the bias-linearized force is ``F = ki ic``, so the static control
 current is ``ic = F / ki`` and the load margin is the linear capacity ``ki min(i_max -
-i0, i0)`` less ``|F|`` (:mod:`actuators.magnetic_bearing`).  A PD controller carries the
-same forces with an offset ``x = F / k_eq`` instead; the currents then differ by ``ks x /
-ki``.
+i0, i0)`` less ``|F|`` (:mod:`actuators.magnetic_bearing`).  A controller without integral
+action (a PD) carries the weight off centre instead: :func:`controller_offsets` solves the
+closed loop at ``s = 0`` for each AMB station's displacement ``x``, whose current is then
+``(F - ks x) / ki`` (a rigid rotor on two AMBs: ``x = -m g / (2 k_eq)``).
 """
 from __future__ import annotations
 
@@ -63,3 +64,33 @@ def amb_static_loads(plant) -> dict | None:
                        "capacity_n": capacity,
                        "margin_n": None if capacity is None else float(capacity - abs(force))}
     return out
+
+
+def controller_offsets(plant) -> dict | None:
+    """Per AMB axis, ``{offset_m, current_a}`` at rest under the rig's own controller (the
+    closed loop at ``s = 0``, gravity along -y): the station's displacement along the line
+    of action and the control current, ``gain u`` for the static command ``u``.  None
+    without a controller, or when the controller has integral action (a pole at ``s = 0``:
+    no offset, the currents of :func:`amb_static_loads`)."""
+    from ..plant.frequency import controller_on_actuators, solve
+
+    ctrl = plant.controller
+    if not plant.closed or ctrl is None or ctrl.sampled or not plant.sensors:
+        return None
+    ambs = [i for i, a in enumerate(plant.actuators) if getattr(a.model, "type_name", "") == AMB_TYPE]
+    if not ambs:
+        return None
+    if ctrl.n_states and np.min(np.abs(np.linalg.eigvals(ctrl.A))) <= 1e-12 * max(1.0, np.max(np.abs(ctrl.A))):
+        return None
+    M = band_to_sparse(plant.mats.M, plant.mats.bw)
+    f = -GRAVITY * (M @ _shaft_y(plant))
+    _, _, sens, motions = solve(plant, 0.0, [0.0], f[:, None].astype(complex), [[1.0]], np.zeros((0, plant.n_free)))
+    S = np.array([x.response(np.array([0j])) for x in plant.sensors]).T           # (1, ns)
+    K = controller_on_actuators(plant, ctrl.response(np.array([0j])))            # (1, na, ns)
+    command = -(K @ (S[:, :, None] * sens))[0, :, 0].real
+    x = motions[0, :, 0].real
+    if not (np.all(np.isfinite(command)) and np.all(np.isfinite(x))):
+        return None
+    return {plant.actuators[i].name: {"offset_m": float(x[i]) + 0.0,
+                                      "current_a": float(plant.actuators[i].model.amplifier_gain * command[i]) + 0.0}
+            for i in ambs}

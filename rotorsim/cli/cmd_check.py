@@ -68,7 +68,7 @@ def report(rig, source: str) -> dict:
         "passive_with_actuators": None if rig.actuators else bare,
         "actuator_active_bands_hz": _active_bands(rig),
         **_masses_and_loads(rig),
-        "amb_static_loads": _amb_static(rig),
+        **_amb_static(rig),
         "unit_warnings": unit_warnings(rig),
     }
 
@@ -91,19 +91,22 @@ def _masses_and_loads(rig) -> dict:
             "bearing_static_loads_n": None if loads is None else {k: v * GRAVITY for k, v in loads.items()}}
 
 
-def _amb_static(rig):
-    """Each magnetic bearing's share of the weight at rest (:mod:`rotorsim.analysis.levitation`);
-    ``{}`` without AMBs, None when the plant cannot be built or the rotor is not held."""
-    from ..analysis.levitation import AMB_TYPE, amb_static_loads
+def _amb_static(rig) -> dict:
+    """``amb_static_loads``: each magnetic bearing's share of the weight at rest, centred
+    (``{}`` without AMBs, None when the plant cannot be built or the rotor is not held);
+    ``amb_controller_offsets``: where the rig's controller holds them instead (None with
+    integral action or no controller): :mod:`rotorsim.analysis.levitation`."""
+    from ..analysis.levitation import AMB_TYPE, amb_static_loads, controller_offsets
     from ..errors import InputError
     from ..plant import build
 
     if not any(a.type == AMB_TYPE for a in rig.actuators):
-        return {}
+        return {"amb_static_loads": {}, "amb_controller_offsets": None}
     try:
-        return amb_static_loads(build(rig))
+        plant = build(rig)
+        return {"amb_static_loads": amb_static_loads(plant), "amb_controller_offsets": controller_offsets(plant)}
     except (InputError, ValueError, RuntimeError):
-        return None
+        return {"amb_static_loads": None, "amb_controller_offsets": None}
 
 
 def _amb_lines(data: dict) -> list[str]:
@@ -116,13 +119,17 @@ def _amb_lines(data: dict) -> list[str]:
         lines.append("  no bearings: the rotor is held by its magnetic bearings alone (their negative "
                      "stiffness makes it unstable with zero command)")
     for name, d in (loads or {}).items():
-        text = (f"  AMB {name} at rest (integral action, station centred): load {d['load_n']:.4g} N, "
+        text = (f"  AMB {name} at rest, centred (as integral action holds it): load {d['load_n']:.4g} N, "
                 f"static control current {d['static_current_a']:.4g} A")
         if d["capacity_n"] is not None:
             text += f", capacity {d['capacity_n']:.4g} N, margin {d['margin_n']:.4g} N"
             if d["margin_n"] < 0:
                 text += " (OVERLOADED: the weight share exceeds the linear load capacity)"
         lines.append(text)
+        off = (data["amb_controller_offsets"] or {}).get(name)
+        if off is not None and (off["offset_m"] or off["current_a"]):
+            lines.append(f"    with this controller (no integral action): off centre by {off['offset_m'] * 1e6:.4g} um"
+                         f" along its line of action, control current {off['current_a']:.4g} A")
     return lines
 
 
