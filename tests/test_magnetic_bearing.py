@@ -97,6 +97,7 @@ REFUSALS = [
     ({"turns": 0}, "actuators[0].params.turns"),
     ({"pole_area": -3e-4}, "actuators[0].params.pole_area"),
     ({"bias_current": 0.0}, "actuators[0].params.bias_current"),
+    ({"current_limit_a": 0.0}, "actuators[0].params.current_limit_a"),
     ({"current_limit_a": 1.5}, "actuators[0].params.current_limit_a"),     # below the 2 A bias
     ({"current_limit_a": 2.0}, "actuators[0].params.current_limit_a"),     # no capacity left
     ({"pole_angle_deg": 90.0}, "actuators[0].params.pole_angle_deg"),
@@ -114,6 +115,14 @@ def test_bad_params_are_refused_with_their_key_path(change, key):
     with pytest.raises(InputError) as err:
         make(dict(GEO, **change))
     assert key in str(err.value)
+
+
+@pytest.mark.parametrize("params,key", [({"ki": 0.0, "ks": 1e5}, "ki"), ({"ki": 27.0, "ks": -1e5}, "ks"),
+                                        ({"ki": 27.0}, "ks")])
+def test_bad_constants_are_refused(params, key):
+    with pytest.raises(InputError) as err:
+        make(params)
+    assert f"actuators[0].params.{key}" in str(err.value)
 
 
 def test_constants_with_a_limit_need_the_bias():
