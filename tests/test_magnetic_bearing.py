@@ -247,3 +247,17 @@ def test_neither_form_is_one_clear_problem():
         make({"amplifier": {"gain": 1.0}}, key_path="actuators[2].params")
     (p,) = err.value.problems
     assert p.key_path == "actuators[2].params" and "ki" in p.expected and "gap" in p.expected
+
+
+def test_only_the_builtin_class_is_exempt_from_the_sign_rule():
+    from actuators.magnetic_bearing import MagneticBearing
+    from rotorsim.rig.actuator_sign import check_motion_sign
+    from rotorsim.rig.validate import Checker
+
+    class LookAlike(MagneticBearing):     # same type_name, another module: not the built-in
+        pass
+
+    ck = Checker("<test>")
+    assert check_motion_sign(ck, make(dict(GEO)), {}, "actuators[0].params", False)
+    assert not check_motion_sign(ck, LookAlike(27.0, 1e5), {}, "actuators[0].params", False)
+    assert "negative stiffness" in ck.problems[0].message()
