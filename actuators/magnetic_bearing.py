@@ -94,31 +94,8 @@ class MagneticBearing(Actuator):
         ck = ParamChecker(params, key_path)
         ck.keys(CONSTANT_KEYS + GEOMETRY_KEYS + OTHER_KEYS)
         p = ck.params
-        given = [k for k in CONSTANT_KEYS if k in p]
-        shape = [k for k in GEOMETRY_KEYS if k in p and k != "bias_current"]
-        geometry = None
-        if given and shape:
-            ck.add(shape[0], p[shape[0]], "either the constants ki and ks or the geometry ("
-                   + ", ".join(GEOMETRY_KEYS) + "), not both (bias_current may go with ki, ks)")
-            ki = ks = None
-        elif given:
-            ki = ck.number("ki", gt=0.0)
-            ks = ck.number("ks", ge=0.0)
-        elif not shape and "bias_current" not in p:
-            ck.add("", dict(p), "the constants ki (N/A) and ks (N/m), or the geometry "
-                   + ", ".join(GEOMETRY_KEYS))
-            ki = ks = None
-        else:
-            geometry = {"gap": ck.number("gap", gt=0.0), "bias_current": ck.number("bias_current", gt=0.0),
-                        "pole_area": ck.number("pole_area", gt=0.0), "turns": ck.number("turns", gt=0.0),
-                        "pole_angle_deg": _angle(ck)}
-            ki = ks = None
-            if None not in geometry.values():
-                ki, ks = bias_constants(**geometry)
-            else:
-                geometry = None
-        i0 = ck.number("bias_current", gt=0.0, default=None) if given else (
-            geometry["bias_current"] if geometry else None)
+        ki, ks, i0, geometry = _constants_or_geometry(ck)
+        given = any(k in p for k in CONSTANT_KEYS)
         amp_gain, bandwidth = _amplifier(ck)
         i_max = ck.number("current_limit_a", gt=0.0, default=None)
         coil = _coil(ck)
@@ -180,6 +157,29 @@ class MagneticBearing(Actuator):
             out["power_bandwidth_hz"] = (math.sqrt(ratio ** 2 - R ** 2) / (2 * math.pi * L)
                                          if ratio > R else None)
         return out
+
+
+def _constants_or_geometry(ck: ParamChecker):
+    """``(ki, ks, bias current or None, geometry or None)`` from either form (None on a problem)."""
+    p = ck.params
+    given = [k for k in CONSTANT_KEYS if k in p]
+    shape = [k for k in GEOMETRY_KEYS if k in p and k != "bias_current"]
+    if given and shape:
+        ck.add(shape[0], p[shape[0]], "either the constants ki and ks or the geometry ("
+               + ", ".join(GEOMETRY_KEYS) + "), not both (bias_current may go with ki, ks)")
+        return None, None, None, None
+    if given:
+        return (ck.number("ki", gt=0.0), ck.number("ks", ge=0.0),
+                ck.number("bias_current", gt=0.0, default=None), None)
+    if not shape and "bias_current" not in p:
+        ck.add("", dict(p), "the constants ki (N/A) and ks (N/m), or the geometry " + ", ".join(GEOMETRY_KEYS))
+        return None, None, None, None
+    geometry = {"gap": ck.number("gap", gt=0.0), "bias_current": ck.number("bias_current", gt=0.0),
+                "pole_area": ck.number("pole_area", gt=0.0), "turns": ck.number("turns", gt=0.0),
+                "pole_angle_deg": _angle(ck)}
+    if None in geometry.values():
+        return None, None, None, None
+    return (*bias_constants(**geometry), geometry["bias_current"], geometry)
 
 
 def _angle(ck: ParamChecker):
