@@ -168,3 +168,28 @@ def test_the_command_line_refuses_a_bad_diagram_with_exit_2(tmp_path):
     run = subprocess.run([sys.executable, "-m", "rotorsim", "check", str(path)], capture_output=True, text=True)
     assert run.returncode == 2, run.stderr
     assert "controller.connections[0].to" in run.stderr and "Traceback" not in run.stderr
+
+
+def amb_pid_rig(ki):
+    import yaml
+    d = yaml.safe_load(open("rigs/amb_jeffcott.yaml"))
+    blocks, links = [], []
+    for s, a in (("p1x", "m1x"), ("p1y", "m1y"), ("p2x", "m2x"), ("p2y", "m2y")):
+        blocks.append({"name": f"c_{a}", "type": "pid", "kp": 2.0, "ki": ki, "kd": 0.003,
+                       "derivative_filter_hz": 2000.0})
+        links += [{"from": s, "to": f"c_{a}"}, {"from": f"c_{a}", "to": a}]
+    d["controller"] = {"type": "diagram", "blocks": blocks, "connections": links}
+    return rig_from_dict(d, source="<amb pid>")
+
+
+def test_an_integrator_holds_its_probe_at_zero_under_a_static_force_and_sweeps_start_at_rest():
+    """A PID's integral: the static response at its own probe is zero (the limit s -> 0 of a
+    loop through 1/s); the PD of the same rig leaves the offset F / k_eq of a spring."""
+    f = np.array([0.0, 1e-3, 1.0])
+    pid = rotorsim.frequency_response(rotorsim.build(amb_pid_rig(20.0)), 0.0, "x=0.0:y", "p1y", f)
+    pd = rotorsim.frequency_response(rotorsim.build(amb_pid_rig(0.0)), 0.0, "x=0.0:y", "p1y", f)
+    assert abs(pid.value[0]) < 1e-6 * abs(pd.value[0])
+    # approaching DC the PID's static response falls like s (the integral's zero), the PD's stays
+    assert abs(pid.value[1]) < 1e-2 * abs(pd.value[1])
+    sw = rotorsim.sweep(rotorsim.build(amb_pid_rig(20.0)), np.linspace(0.0, 6000.0, 7), refine=False)
+    assert np.all(np.isfinite(sw.readings)) and np.all(sw.readings[0] == 0.0)

@@ -18,12 +18,12 @@ from .response import (  # noqa: F401
     PoleInfo, bode, frequency_response, pole_table, relative_error,
 )
 from .statespace import (  # noqa: F401
-    StateSpace, feedback, gain, join_inputs, parallel, series, ss,
+    StateSpace, feedback, gain, join_inputs, parallel, resolvent_at, series, ss,
 )
 from .transfer import TransferFunction, tf, zpk  # noqa: F401
 
 __all__ = [
     "TransferFunction", "tf", "zpk", "StateSpace", "ss", "gain", "series", "parallel",
-    "join_inputs", "feedback", "realize", "balance", "minreal", "hankel_singular_values",
+    "join_inputs", "resolvent_at", "feedback", "realize", "balance", "minreal", "hankel_singular_values",
     "pole_table", "PoleInfo", "frequency_response", "bode", "relative_error", "polyval", "roots",
 ]

@@ -96,6 +96,36 @@ def ss(A, B, C, D) -> StateSpace:
     return StateSpace(A, B, C, D)
 
 
+def resolvent_at(points, A, B) -> np.ndarray:
+    """``(p I - A)^-1 B`` at every point ``p``: (len(points), n, m).
+
+    A point on an eigenvalue of ``A`` (an integrator's pole at s = 0, or z = 1 of its
+    sampled form) has no value: there the response is taken at the point moved by 1e-12 of
+    ``A``'s scale, a finite stand-in for the limit (the loop through such a block is then
+    stiff, as the limit makes it: an integrator holds its input at zero).
+
+    Examples
+    --------
+    >>> out = resolvent_at(np.array([0.0, 1.0j]), np.zeros((1, 1)), np.ones((1, 1)))
+    >>> bool(abs(out[0, 0, 0]) > 1e8), complex(out[1, 0, 0])
+    (True, -1j)
+    """
+    points = np.atleast_1d(np.asarray(points, complex))
+    n = A.shape[0]
+    lhs = points[:, None, None] * np.eye(n)[None] - A[None]
+    rhs = np.broadcast_to(B, (points.size,) + B.shape)
+    try:
+        return np.linalg.solve(lhs, rhs)
+    except np.linalg.LinAlgError:
+        scale = max(float(np.max(np.abs(np.linalg.eigvals(A)))) if n else 0.0, 1.0)
+        moved = points.copy()
+        for k in range(points.size):
+            if np.linalg.cond(lhs[k]) > 1e15:
+                moved[k] = points[k] + 1e-12 * scale
+        lhs = moved[:, None, None] * np.eye(n)[None] - A[None]
+        return np.linalg.solve(lhs, rhs)
+
+
 def gain(D) -> StateSpace:
     """A static gain (no states)."""
     D = np.atleast_2d(np.asarray(D, dtype=float))

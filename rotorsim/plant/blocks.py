@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..lti import StateSpace, TransferFunction, realize, ss, tf
+from ..lti import StateSpace, TransferFunction, realize, resolvent_at, ss, tf
 from .diagram import Connection, Diagram, SignalBlock, reduce
 
 
@@ -112,9 +112,8 @@ class ControllerBlock:
         A, B, C, D, E = self.core if self.core is not None else (self.A, self.B, self.C, self.D, self.E)
         s = np.atleast_1d(np.asarray(s, complex))
         out = D[None] + s[:, None, None] * E[None]
-        if A.shape[0]:   # one batched solve for every s
-            lhs = s[:, None, None] * np.eye(A.shape[0])[None] - A[None]
-            out = out + C[None] @ np.linalg.solve(lhs, np.broadcast_to(B, (s.size,) + B.shape))
+        if A.shape[0]:   # one batched solve for every s (an integrator's s = 0: its limit)
+            out = out + C[None] @ resolvent_at(s, A, B)
         return out
 
     def response(self, s) -> np.ndarray:

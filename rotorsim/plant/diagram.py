@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..lti import StateSpace
+from ..lti import StateSpace, resolvent_at
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,8 +93,7 @@ class SignalBlock:
         s = np.atleast_1d(np.asarray(s, complex))
         out = self.D[None] + s[:, None, None] * self.E[None]
         if self.n_states:
-            lhs = s[:, None, None] * np.eye(self.n_states)[None] - self.A[None]
-            out = out + self.C[None] @ np.linalg.solve(lhs, np.broadcast_to(self.B, (s.size,) + self.B.shape))
+            out = out + self.C[None] @ resolvent_at(s, self.A, self.B)
         return out
 
 

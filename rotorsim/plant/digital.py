@@ -27,6 +27,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
+from ..lti import resolvent_at
+
 
 def tustin(A, B, C, D, E, T):
     """Discrete ``(Ad, Bd, Cd, Dd)`` of ``u = -(C x + D y + E y')``, ``x' = A x + B y``.
@@ -56,8 +58,7 @@ def discrete_response(Ad, Bd, Cd, Dd, z) -> np.ndarray:
     out = np.broadcast_to(Dd.astype(complex), (z.size,) + Dd.shape).copy()
     n = Ad.shape[0]
     if n:
-        lhs = z[:, None, None] * np.eye(n)[None] - Ad[None]
-        out += Cd[None] @ np.linalg.solve(lhs, np.broadcast_to(Bd, (z.size,) + Bd.shape))
+        out += Cd[None] @ resolvent_at(z, Ad, Bd)     # a sampled integrator's z = 1: its limit
     return out
 
 
