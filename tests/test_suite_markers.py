@@ -32,6 +32,7 @@ def test_the_long_cases_are_marked_slow():
         "test_study.py::test_an_interrupted_study_resumes_to_the_same_table",
         "test_study_engines.py::test_a_two_worker_dask_cluster_and_a_process_pool_give_the_local_table",
         "test_tune.py::test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations",
+        "test_tune_docs.py::test_the_docs_tune_command_runs_and_finds_a_feasible_best",
         "test_linearize.py::test_python_control_response_of_the_export_equals_frf",
         "test_report.py::test_report_of_the_avc_rig_has_the_closed_loop_pages",
         "test_report.py::test_report_of_friswell_has_every_section",

@@ -1,11 +1,18 @@
 """``rotorsim tune TUNE.yaml [--out DIR] [--set KEY=VALUE] [--workers N | --scheduler tcp://HOST:PORT]``,
 or in one line: ``rotorsim tune RIG --vary controller.kp 0 10 --vary controller.kd 0 0.05
---minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``."""
+--minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``.
+
+Exit status 0 with a feasible best, 3 when the search ran and no evaluated case met the
+constraints (no ``best.yaml``; the summary gives each constraint's best value seen), 2 for
+refused input."""
 from __future__ import annotations
 
 from .common import (add_budget_options, add_set_option, check_out_folder, points, positive_int, print_text,
                      refuse, set_overrides, speed_rpm)
 from .progress import ProgressBar
+
+#: the search ran and no evaluated case met the constraints (README, "Exit status")
+EXIT_NOTHING_FEASIBLE = 3
 
 
 def add_parser(sub) -> None:
@@ -75,8 +82,9 @@ def run(args) -> int:
         print_text(json.dumps(result.to_dict(), indent=2))
     else:
         print_text(result.summary())
-        print_text(result.rig_snippet())
-    return 0
+        if result.feasible:
+            print_text(result.rig_snippet())
+    return 0 if result.feasible else EXIT_NOTHING_FEASIBLE
 
 
 SHORT = {"least_damping": "stability.least_damping_ratio",

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -34,6 +34,7 @@ from .run import case_estimate
 from .spec import constraint_number
 from .tune_engine import Evaluator
 from .tune_refine import refine
+from .tune_report import closest, constraint_reach, infeasible_lines
 from .tune_spec import TuneSpec, load_tune
 
 #: a failed case's constraint value: far outside any bound
@@ -64,6 +65,7 @@ class TuneResult:
     seconds: float = 0.0
     source: str = ""
     refined: int = 0
+    reach: list = field(default_factory=list)     # tune_report.constraint_reach: each constraint's best seen
 
     @property
     def feasible(self) -> bool:
@@ -76,13 +78,22 @@ class TuneResult:
                                for c, op, b in self.constraints],
                 "evaluations": self.evaluations, "generations": self.generations, "converged": self.converged,
                 "refinement_evaluations": self.refined,
+                "constraints_reached": self.reach,
+                "closest_constraint": None if self.feasible else closest(self.reach),
                 "engine": self.engine, "seconds": self.seconds}
 
     def csv_table(self):
         return self.table.csv_table()
 
     def rig_snippet(self) -> str:
-        """The best values as rig-file YAML (a key path with ``[i]`` as the ``--set`` it takes)."""
+        """The best values as rig-file YAML (a key path with ``[i]`` as the ``--set`` it takes).
+
+        A search with no feasible case has no best values: the snippet's first line says
+        INFEASIBLE and the least-violation values follow as comments only (nothing to paste)."""
+        if not self.feasible:
+            return (f"# INFEASIBLE: rotorsim tune {self.source}: no evaluated case of {self.evaluations} meets the "
+                    "constraints; the search's least violation, not a result:\n" +
+                    "".join(f"# --set {k}={v!r}\n" for k, v in self.best.items()))
         lines = [f"# rotorsim tune {self.source}: {self.objective} = {self.value!r}"
                  f" after {self.evaluations} evaluations"]
         nested: dict = {}
@@ -112,7 +123,7 @@ class TuneResult:
                 f" evolution{', converged' if self.converged else ''}, then {self.refined} refining;"
                 f" {self.engine} engine, {self.seconds:.3g} s)")
         if not self.feasible:
-            return head + f"\n  no evaluated case meets the constraints; least violation at {where}"
+            return "\n".join([head, *infeasible_lines(self.reach), f"  the search's least violation: {where}"])
         lines = [head, f"  best: {where}", f"  {self.objective} = {self.value:.6g}"]
         lines += [f"  {c} = {self.row.get(c)!r} ({op} {b:g})" for c, op, b in self.constraints]
         return "\n".join(lines)
@@ -277,14 +288,24 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
                         seconds=seconds)
     return TuneResult(best=dict(zip(keys, x)), objective=spec.minimize, value=value, constraints=spec.subject_to,
                       row=row, evaluations=len(rows), generations=generations, converged=bool(found.success),
-                      table=table, engine=engine, seconds=seconds, source=spec.source, refined=len(rows) - searched)
+                      table=table, engine=engine, seconds=seconds, source=spec.source, refined=len(rows) - searched,
+                      reach=constraint_reach(rows, spec.subject_to, keys))
 
 
 def write_tune(result: TuneResult, out) -> list:
-    """``tune.json``, ``tune.csv`` (every evaluation), ``best.yaml`` (the rig snippet), ``tune.png``, as one set."""
+    """``tune.json``, ``tune.csv`` (every evaluation), ``best.yaml`` (the rig snippet), ``tune.png``, as one set.
+
+    A search with no feasible case writes no ``best.yaml`` (and removes one an earlier run
+    left in ``out``: it is not this search's answer); ``tune.json`` says ``"feasible": false``
+    with each constraint's best value seen."""
+    from pathlib import Path
 
     from ..io import csv_bytes, json_bytes, plot_png, write_file_set
-    files = {"tune.json": json_bytes(result.to_dict()), "tune.csv": csv_bytes(*result.csv_table()),
-             "best.yaml": result.rig_snippet().encode("utf-8")}
+    files = {"tune.json": json_bytes(result.to_dict()), "tune.csv": csv_bytes(*result.csv_table())}
+    if result.feasible:
+        files["best.yaml"] = result.rig_snippet().encode("utf-8")
     files["tune.png"] = plot_png(result)
-    return write_file_set(out, "tune", files)
+    written = write_file_set(out, "tune", files)
+    if not result.feasible:
+        (Path(out) / "best.yaml").unlink(missing_ok=True)
+    return written
