@@ -29,6 +29,7 @@ def test_the_long_cases_are_marked_slow():
         "test_packaging.py::test_wheel_ships_the_rigs_and_reproduce_finds_them",
         "test_runup_reference.py::test_default_steps_against_reference_and_cardan_convention",
         "test_runup_reference.py::test_runup_with_spin_acceleration_matches_full_reference",
+        "test_runup_spin_acceleration.py::test_the_ross_runup_matches_an_independent_integration_with_ross_ksdt",
         "test_study.py::test_an_interrupted_study_resumes_to_the_same_table",
         "test_study_engines.py::test_a_two_worker_dask_cluster_and_a_process_pool_give_the_local_table",
         "test_tune.py::test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations",

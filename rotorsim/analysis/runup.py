@@ -11,31 +11,24 @@ i.e. f = Re[F (Omega^2 - i alpha) e^{i theta}] with the complex pattern F of the
 steady-state sweep.  Gyroscopic and speed-dependent bearing terms follow the
 current speed.  A controller ``command_limit`` saturates the commands.
 
-Spin-acceleration stiffness K_a.  A disk (polar inertia Ip, diametral Id) whose
-axis is tilted by the small rotations rot_x, rot_y points along
-n = (rot_y, -rot_x, 1) and spins at Omega about n.  Its angular momentum is
-H = Id n x n' + Ip Omega n, so H_x = Id rot_x' + Ip Omega rot_y and
-H_y = Id rot_y' - Ip Omega rot_x.  Euler's law (torque = dH/dt, which is
-Lagrange's d/dt dT/dq' of the spin momentum Ip Omega theta) gives
+Spin-acceleration stiffness K_a (:mod:`rotorsim.fe.spin_acceleration`; docs/runup.md
+derives it from the Lagrangian).  A disk's kinetic energy, in the Cardan angles rot_x,
+rot_y and the spin angle phi, holds ``Ip phi' rot_x' rot_y``; which rotation the drive
+prescribes decides where the alpha term lands:
 
-    Id rot_x'' + Ip Omega rot_y' + Ip alpha rot_y = M_x,
-    Id rot_y'' - Ip Omega rot_x' - Ip alpha rot_x = M_y:
-
-the Omega terms are the gyroscopic matrix G as assembled (rot_x row +Ip, rot_y
-row -Ip) and the alpha terms are d/dt(Ip Omega theta) - Ip Omega theta' = the
-same matrix on the displacements.  Shaft elements carry rotary inertia rho I_p
-along their length with the same structure element by element, so
-``spin_acceleration="gyroscopic"`` (default) uses K_a = G.
-
-That takes the drive torque Ip alpha about the bearing axis z.  Lagrange's
-equations with Euler angles (Lalanne & Ferraris; ROSS's disk K_dt) prescribe the
-last Euler angle instead: with rotations about x, then y, then the spin, the
-kinetic energy holds Ip Omega rot_x' rot_y, only the rot_x equation has
-d/dt(Ip Omega rot_y) = Ip Omega rot_y' + Ip alpha rot_y, and the rot_y equation
-(from dT/drot_x) has no alpha term.  ``spin_acceleration="cardan"`` uses that:
-K_a = the rows of G of the y-plane DOFs (v, rot_x).  The two differ by
-Ip alpha [[0, 1], [1, 0]], i.e. by how the prescribed spin angle is defined
-(they differ by rot_x rot_y).  ``"off"`` drops the term (as before).
+* ``spin_acceleration="gyroscopic"`` (default): the drive holds the spin rate about the
+  bearing axis z (the drive torque Ip alpha acts about z).  Then K_a = G, the gyroscopic
+  matrix as assembled (rot_x row +Ip, rot_y row -Ip, and the shaft's rotary inertia
+  element by element): Euler's law on H = Id n x n' + Ip Omega n.
+* ``"cardan"``: the drive holds the last Cardan angle of the sequence rot_x, rot_y,
+  spin: only the first rotation's (rot_x) equation has d/dt(Ip Omega rot_y),
+  K_a = the rows of G of the y-plane DOFs (v, rot_x).
+* ``"ross"``: ROSS 2.3's Ksdt (DiskElement.Kdt: +Ip in the rot_y row at rot_x;
+  ShaftElement.Kst: the Euler-Bernoulli rotary-inertia rows of the x-plane, u and rot_y,
+  with the opposite sign of G), K_a = -(x-plane rows of G) with the shaft's shear
+  parameter set to 0; on a disk, the transpose of ``cardan``.  No prescribed rotation
+  gives it; it is there to compare with ROSS's run-ups.
+* ``"off"``: no term (the drive holds the spin rate about the disk's own axis).
 
 Accuracy (tests/test_runup_reference.py: an overhung disk, Ip = 4.0 kg m^2,
 run up 0..6000 rpm in 0.5 s, Ip alpha = 5e3 N m/rad, where the term changes the
@@ -51,12 +44,11 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-import scipy.sparse as sp
 
 from .. import budget
 from ..errors import InputError, Problem
 from ..fe.assembly import RPM
-from ..fe.banded import band_to_sparse
+from ..fe.spin_acceleration import FORMS
 from ..fe.transient_kernels import split_block, split_block_numpy, trapezoid_block, trapezoid_block_numpy
 from ..plant import as_plant
 from ..plant.state_space import first_order
@@ -72,7 +64,7 @@ from .sweep import response_probes
 
 __all__ = ["RunupResult", "runup", "spin_acceleration_stiffness"]
 
-SPIN_ACCELERATION = ("gyroscopic", "cardan", "off")
+SPIN_ACCELERATION = FORMS
 
 #: A station displacement (m) beyond which a run-up is stopped as diverged: no rotor moves
 #: a metre sideways, and a linear model stopped there never overflows to NaN.
@@ -112,22 +104,10 @@ def _divergence(env, speed, time, y, t, stopped_rpm, stopped_s, unstable_at, mod
 
 
 def spin_acceleration_stiffness(plant, kind: str = "gyroscopic"):
-    """K_a of ``M q'' + (C + Omega G) q' + (K + alpha K_a) q = f`` on the free DOFs (sparse).
-
-    ``gyroscopic``: K_a = G; ``cardan``: G on the rows of the y-plane DOFs (v,
-    rot_x) only; ``off``: zero.  See the module docstring for the derivation.
-    """
-    st = plant.structure
-    G = band_to_sparse(st.mats.G, st.mats.bw).tocsr()
-    if kind == "gyroscopic":
-        return G
-    rows = np.zeros(st.mats.n)
-    if kind == "cardan":
-        layout_rows = np.zeros(st.layout.n_dof)
-        for d in st.layout.node_dof:       # node DOFs: u, v, rot_x, rot_y
-            layout_rows[int(d) + 1] = layout_rows[int(d) + 2] = 1.0
-        rows = layout_rows[st.free]
-    return (sp.diags(rows) @ G).tocsr()
+    """K_a of ``M q'' + (C + Omega G) q' + (K + alpha K_a) q = f`` on the free DOFs (sparse),
+    one of :data:`SPIN_ACCELERATION` (:func:`rotorsim.fe.spin_acceleration.spin_acceleration_stiffness`)."""
+    from ..fe.spin_acceleration import spin_acceleration_stiffness as assembled
+    return assembled(plant.structure, kind)
 
 
 def _held_block(step, hold, x, x_prev, i0, i1, Phi, GB, GE, w, wf, GA, alpha, af, u, C_out, y, cl):
@@ -185,8 +165,9 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     Stations: the rig's sensors and x and y at each ``at``; a rig with neither is
     watched at its imbalance positions.  Orbits (major semi-axis per revolution):
     each ``at`` position and each station a sensor pair reads in x and y.
-    ``spin_acceleration`` chooses the alpha K_a term (module docstring):
-    ``gyroscopic`` (K_a = G, default), ``cardan`` or ``off``.  A continuous controller of
+    ``spin_acceleration`` chooses the alpha K_a term (module docstring, docs/runup.md):
+    ``gyroscopic`` (K_a = G, default), ``cardan``, ``ross`` (ROSS 2.3's, to compare with
+    its run-ups) or ``off``.  A continuous controller of
     many states is advanced split from the plant (:mod:`rotorsim.analysis.runup_split`,
     the same recurrence at O(N) a step); ``split=False`` keeps the dense kernel.
 
