@@ -62,6 +62,7 @@ def add_parser(sub) -> None:
 def run(args) -> int:
     import json
 
+    from ..errors import InputError
     from ..study.tune import tune, write_tune
     from ..study.tune_spec import load_tune
     check_out_folder(args.out)
@@ -74,6 +75,8 @@ def run(args) -> int:
     try:
         result = tune(spec, engine=engine, workers=args.workers, scheduler=args.scheduler, overrides=overrides,
                       progress=bar)
+    except InputError as err:
+        raise (_flag_names(err) if args.vary else err) from None
     finally:
         bar.close()
     if args.out is not None:
@@ -96,6 +99,21 @@ SHORT = {"least_damping": "stability.least_damping_ratio",
 #: the most speeds of the stability and margins computes the flags spell (each speed of a
 #: margins compute is a 401-frequency search: the sweep's points would be many times a sweep)
 MOST_SPEEDS = 25
+
+
+def _flag_names(err):
+    """A refusal of the tune the flags spell names the flags (``--vary``, not ``vary[0].key``)."""
+    import re
+    from dataclasses import replace
+
+    from ..errors import InputError
+    flags = [(r"^vary\[[0-9]+\]\.key$", "--vary"), (r"^minimize$", "--minimize"),
+             (r"^subject_to\[[0-9]+\]$", "--subject-to")]
+
+    def named(p):
+        flag = next((f for pattern, f in flags if re.match(pattern, p.key_path)), None)
+        return p if flag is None else replace(p, key_path=flag)
+    return InputError([named(p) for p in err.problems])
 
 
 def _column(name: str, rig_path: str) -> str:

@@ -113,6 +113,11 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         n_workers = {"local": 1, "processes": workers or conf.get("workers") or default_workers(),
                      "dask": dask_workers(client) if client is not None else 1}[engine]
         plant = rotorsim.build(base_rig)
+        if spec.best is not None:      # a best: naming no column would end as "no case meets" (names.py)
+            from .names import check_named_columns
+            check_named_columns([("best.minimize", spec.best.minimize)] +
+                                [(f"best.subject_to[{i}]", c) for i, (c, _, _) in enumerate(spec.best.subject_to)],
+                                plant, spec.compute, [v.key for v in spec.vary], spec.source)
         check_study_budget(spec, plant, n, n_workers)
         todo = list(enumerate(cases(spec)))
         context = CaseContext(base=base, source=str(spec.rig), compute=spec.compute)

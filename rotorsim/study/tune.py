@@ -29,6 +29,7 @@ from ..errors import InputError, Problem
 from ..results_repr import short_repr
 from .case import CaseContext
 from .engines import batches, default_workers
+from .names import check_named_columns, check_tuned_keys
 from .result import StudyResult
 from .run import case_estimate
 from .spec import constraint_number
@@ -215,7 +216,12 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
     keys = [b.key for b in spec.vary]
     rows: list = []
     seen: dict = {}
-    check_tune_budget(spec, rotorsim.build(base_rig), workers or conf.get("workers") or default_workers()
+    base_plant = rotorsim.build(base_rig)
+    check_tuned_keys(base, spec.vary, spec.source, str(spec.rig))
+    check_named_columns([("minimize", spec.minimize)] + [(f"subject_to[{i}]", c) for i, (c, _, _) in
+                                                         enumerate(spec.subject_to)],
+                        base_plant, spec.compute, keys, spec.source)
+    check_tune_budget(spec, base_plant, workers or conf.get("workers") or default_workers()
                       if engine == "processes" else 1)
     evaluator = Evaluator(engine, context, workers=workers or conf.get("workers") or default_workers(),
                           scheduler=scheduler or conf.get("scheduler"), client=client)
