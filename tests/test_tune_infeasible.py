@@ -103,3 +103,5 @@ def test_the_infeasible_snippet_is_commented_out_and_says_so(small):
     snippet = res.rig_snippet()
     assert snippet.startswith("# INFEASIBLE")
     assert yaml.safe_load(snippet) is None         # only comments: nothing a rig would read
+    fig = res.plot()                               # tune.png says so too
+    assert "INFEASIBLE" in fig.texts[0].get_text()

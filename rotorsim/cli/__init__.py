@@ -3,7 +3,8 @@
 Each subcommand is one module ``rotorsim/cli/cmd_<name>.py`` defining
 ``add_parser(subparsers)``, which registers the subcommand and sets
 ``func=run`` on it.  Modules are discovered, so adding a command touches no
-shared file.  Exit status: 0 success, 2 refused input, 1 internal error.
+shared file.  Exit status: 0 success, 2 refused input, 1 internal error, 3 a
+search (``tune``) that ran and found nothing feasible (a command's ``run`` returns it).
 """
 from __future__ import annotations
 

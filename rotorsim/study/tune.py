@@ -130,7 +130,13 @@ class TuneResult:
         return "\n".join(lines)
 
     def plot(self):
-        return self.table.plot()
+        """The evaluations against the tuned keys; an infeasible search says so in the title."""
+        fig = self.table.plot()
+        if not self.feasible:
+            fig.suptitle(f"{self.source}: {len(self.table.rows)} cases, INFEASIBLE: none meets\n"
+                         + ", ".join(f"{c} {op} {b:g}" for c, op, b in self.constraints), fontsize=10, color="C3")
+            fig.subplots_adjust(top=0.87)       # room for the second title line
+        return fig
 
 
 def _number(row, column):
