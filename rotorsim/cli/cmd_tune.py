@@ -46,7 +46,8 @@ def add_parser(sub) -> None:
                    help="with --vary: sweep speeds (default: the rig's analysis.sweep; stability and "
                         "margins use at most 25)")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="folder for tune.json, tune.csv (every evaluation), best.yaml (the rig snippet), tune.png")
+                   help="folder for tune.json, tune.csv (every evaluation), best.yaml (the rig snippet; none "
+                        "when no case meets the constraints: exit status 3), tune.png")
     p.add_argument("--engine", choices=("local", "processes", "dask"), default=None,
                    help="where the cases run (default: the tune file's engine, else processes with "
                         "--workers above 1, dask with --scheduler, else local)")
