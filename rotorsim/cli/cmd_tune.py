@@ -1,6 +1,6 @@
 """``rotorsim tune TUNE.yaml [--out DIR] [--set KEY=VALUE] [--workers N | --scheduler tcp://HOST:PORT]``,
 or in one line: ``rotorsim tune RIG --vary controller.kp 0 10 --vary controller.kd 0 0.05
---minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``.
+--minimize peak[:STATION] --subject-to "least_damping>=0.0006" --subject-to "sensitivity_peak<=3"``.
 
 Exit status 0 with a feasible best, 3 when the search ran and no evaluated case met the
 constraints (no ``best.yaml``; the summary gives each constraint's best value seen), 2 for
@@ -26,7 +26,7 @@ def add_parser(sub) -> None:
                    help="with --vary: a result column, or peak[:STATION] (the sweep's peak amplitude there; "
                         "default station: the rig's first sensor)")
     p.add_argument("--subject-to", action="append", default=[], metavar="RULE",
-                   help='with --vary: COLUMN>=NUMBER or COLUMN<=NUMBER, e.g. "least_damping>=0.02" '
+                   help='with --vary: COLUMN>=NUMBER or COLUMN<=NUMBER, e.g. "least_damping>=0.0006" '
                         "(the least damping ratio of stability over the rig's speed range), "
                         '"sensitivity_peak<=3" (the largest peak of the sensitivity over speed), '
                         '"gain_margin>=6" (dB), "phase_margin>=30" (deg), "delay_margin>=1e-4" (s): '

@@ -10,7 +10,7 @@ A tune file (docs/study.md, "Tuning")::
       - {analysis: sweep, from_rpm: 6000, to_rpm: 14000, points: 41}
       - {analysis: stability, from_rpm: 0, to_rpm: 12000, points: 2}
     minimize: sweep.disk_x.peak_amplitude_m
-    subject_to: ["stability.least_damping_ratio>=0.002"]
+    subject_to: ["stability.least_damping_ratio>=0.0006"]
     seed: 1
     search: {popsize: 8, maxiter: 30, tol: 0.001, refine: 40}    # differential evolution, then COBYQA
     engine: local                         # local | processes | dask, as a study's
