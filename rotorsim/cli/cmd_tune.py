@@ -1,11 +1,18 @@
 """``rotorsim tune TUNE.yaml [--out DIR] [--set KEY=VALUE] [--workers N | --scheduler tcp://HOST:PORT]``,
 or in one line: ``rotorsim tune RIG --vary controller.kp 0 10 --vary controller.kd 0 0.05
---minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``."""
+--minimize peak[:STATION] --subject-to "least_damping>=0.0006" --subject-to "sensitivity_peak<=3"``.
+
+Exit status 0 with a feasible best, 3 when the search ran and no evaluated case met the
+constraints (no ``best.yaml``; the summary gives each constraint's best value seen), 2 for
+refused input."""
 from __future__ import annotations
 
 from .common import (add_budget_options, add_set_option, check_out_folder, points, positive_int, print_text,
                      refuse, set_overrides, speed_rpm)
 from .progress import ProgressBar
+
+#: the search ran and no evaluated case met the constraints (README, "Exit status")
+EXIT_NOTHING_FEASIBLE = 3
 
 
 def add_parser(sub) -> None:
@@ -19,7 +26,7 @@ def add_parser(sub) -> None:
                    help="with --vary: a result column, or peak[:STATION] (the sweep's peak amplitude there; "
                         "default station: the rig's first sensor)")
     p.add_argument("--subject-to", action="append", default=[], metavar="RULE",
-                   help='with --vary: COLUMN>=NUMBER or COLUMN<=NUMBER, e.g. "least_damping>=0.02" '
+                   help='with --vary: COLUMN>=NUMBER or COLUMN<=NUMBER, e.g. "least_damping>=0.0006" '
                         "(the least damping ratio of stability over the rig's speed range), "
                         '"sensitivity_peak<=3" (the largest peak of the sensitivity over speed), '
                         '"gain_margin>=6" (dB), "phase_margin>=30" (deg), "delay_margin>=1e-4" (s): '
@@ -39,7 +46,8 @@ def add_parser(sub) -> None:
                    help="with --vary: sweep speeds (default: the rig's analysis.sweep; stability and "
                         "margins use at most 25)")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="folder for tune.json, tune.csv (every evaluation), best.yaml (the rig snippet), tune.png")
+                   help="folder for tune.json, tune.csv (every evaluation), best.yaml (the rig snippet; none "
+                        "when no case meets the constraints: exit status 3), tune.png")
     p.add_argument("--engine", choices=("local", "processes", "dask"), default=None,
                    help="where the cases run (default: the tune file's engine, else processes with "
                         "--workers above 1, dask with --scheduler, else local)")
@@ -55,6 +63,7 @@ def add_parser(sub) -> None:
 def run(args) -> int:
     import json
 
+    from ..errors import InputError
     from ..study.tune import tune, write_tune
     from ..study.tune_spec import load_tune
     check_out_folder(args.out)
@@ -67,6 +76,8 @@ def run(args) -> int:
     try:
         result = tune(spec, engine=engine, workers=args.workers, scheduler=args.scheduler, overrides=overrides,
                       progress=bar)
+    except InputError as err:
+        raise (_flag_names(err) if args.vary else err) from None
     finally:
         bar.close()
     if args.out is not None:
@@ -75,8 +86,9 @@ def run(args) -> int:
         print_text(json.dumps(result.to_dict(), indent=2))
     else:
         print_text(result.summary())
-        print_text(result.rig_snippet())
-    return 0
+        if result.feasible:
+            print_text(result.rig_snippet())
+    return 0 if result.feasible else EXIT_NOTHING_FEASIBLE
 
 
 SHORT = {"least_damping": "stability.least_damping_ratio",
@@ -88,6 +100,21 @@ SHORT = {"least_damping": "stability.least_damping_ratio",
 #: the most speeds of the stability and margins computes the flags spell (each speed of a
 #: margins compute is a 401-frequency search: the sweep's points would be many times a sweep)
 MOST_SPEEDS = 25
+
+
+def _flag_names(err):
+    """A refusal of the tune the flags spell names the flags (``--vary``, not ``vary[0].key``)."""
+    import re
+    from dataclasses import replace
+
+    from ..errors import InputError
+    flags = [(r"^vary\[[0-9]+\]\.key$", "--vary"), (r"^minimize$", "--minimize"),
+             (r"^subject_to\[[0-9]+\]$", "--subject-to")]
+
+    def named(p):
+        flag = next((f for pattern, f in flags if re.match(pattern, p.key_path)), None)
+        return p if flag is None else replace(p, key_path=flag)
+    return InputError([named(p) for p in err.problems])
 
 
 def _column(name: str, rig_path: str) -> str:
