@@ -36,7 +36,7 @@ def test_study_computes_are_the_declared_ones_and_complete():
     assert set(computes.COMPUTES) == {a.name for a in registry.ANALYSES if a.study}
     assert spec.ANALYSES.keys() == computes.COMPUTES.keys()
     for c in computes.COMPUTES.values():
-        assert all(callable(f) for f in (c.run, c.columns, c.estimate)), c.name
+        assert all(callable(f) for f in (c.run, c.columns, c.estimate, c.column_names)), c.name
         assert c.parse is None or callable(c.parse)
 
 

@@ -141,6 +141,31 @@ def _margins_columns(prefix, result) -> dict:
     return out
 
 
+def _station_names(prefix, plant, at, quantities):
+    from ..analysis.sweep import response_probes
+    return [f"{prefix}.{slug(probe.name)}.{q}" for probe in response_probes(plant, at) for q in quantities]
+
+
+_STABILITY = ("least_damping_ratio", "least_damped_speed_rpm", "least_damped_frequency_hz", "stable",
+              "unstable_ranges_rpm")
+_MARGINS = ("sensitivity_peak", "sensitivity_peak_hz", "sensitivity_peak_speed_rpm", "sensitivity_zone",
+            "loop_sensitivity_peak", "gain_margin_db", "gain_margin_speed_rpm", "phase_margin_deg",
+            "phase_margin_speed_rpm", "delay_margin_s", "delay_margin_speed_rpm")
+
+
+def _sweep_names(plant, p, prefix):
+    return _station_names(prefix, plant, p["at"], ("peak_amplitude_m", "peak_speed_rpm", "amplification_factor"))
+
+
+def _runup_names(plant, p, prefix):
+    at = () if plant.sensors else plant.imbalance_positions   # no sensor: the imbalance positions
+    return _station_names(prefix, plant, at, ("peak_envelope_m", "peak_speed_rpm"))
+
+
+def _modes_names(plant, p, prefix):
+    return [f"{prefix}.{n + 1}.{q}" for n in range(p["count"]) for q in ("frequency_hz", "damping_ratio")]
+
+
 def _sweep(plant, p, judged):
     run = analysis("sweep").load()
     return run(plant, speeds_of(p), at=p["at"], avc=p["avc"], check_stability=not judged)
@@ -208,7 +233,9 @@ class StudyCompute:
 
     ``keys``: the compute entry's keys and defaults (``None``: required); ``run(plant, params,
     judged)`` the analysis's result; ``columns(prefix, result, params)`` the row's columns;
-    ``estimate(plant, params)`` its :class:`rotorsim.budget.Estimate`; ``parse`` a reader of its
+    ``estimate(plant, params)`` its :class:`rotorsim.budget.Estimate`; ``column_names(plant,
+    params, prefix)`` the columns it will write (checked against real rows by
+    tests/test_study_names.py), for refusing a ``best`` that names none; ``parse`` a reader of its
     own for entries the generic one cannot read (margins: one speed or a range), or None.
     """
 
@@ -217,6 +244,7 @@ class StudyCompute:
     run: Callable
     columns: Callable
     estimate: Callable
+    column_names: Callable
     parse: Callable | None = None
 
 
@@ -227,18 +255,20 @@ MARGINS_KEYS = {"speed_rpm": "or the range", "from_rpm": "or speed_rpm", "to_rpm
 COMPUTES = {c.name: c for c in (
     StudyCompute("sweep", {"from_rpm": None, "to_rpm": None, "points": None, "avc": "default", "at": ()},
                  _sweep, lambda prefix, r, p: _sweep_columns(prefix, r),
-                 lambda plant, p: budget.sweep_estimate(plant, p["points"], len(p["at"]))),
+                 lambda plant, p: budget.sweep_estimate(plant, p["points"], len(p["at"])), _sweep_names),
     StudyCompute("stability", {"from_rpm": None, "to_rpm": None, "points": None, "avc": "default",
                                "modes": "default", "max_frequency_hz": "default"},
                  _stability, lambda prefix, r, p: _stability_columns(prefix, r),
-                 lambda plant, p: budget.stability_estimate(plant, p["points"], p["modes"])),
+                 lambda plant, p: budget.stability_estimate(plant, p["points"], p["modes"]),
+                 lambda plant, p, prefix: [f"{prefix}.{q}" for q in _STABILITY]),
     StudyCompute("runup", {"from_rpm": None, "to_rpm": None, "duration_s": None, "avc": "default", "modes": 20},
                  _runup, lambda prefix, r, p: _runup_columns(prefix, r),
                  lambda plant, p: budget.runup_estimate(plant, p["from_rpm"], p["to_rpm"], p["duration_s"],
-                                                        p["modes"])),
+                                                        p["modes"]), _runup_names),
     StudyCompute("modes", {"speed_rpm": None, "count": 6},
                  _modes, lambda prefix, r, p: _modes_columns(prefix, r, p["count"]),
-                 lambda plant, p: budget.campbell_estimate(plant, 1, p["count"])),
+                 lambda plant, p: budget.campbell_estimate(plant, 1, p["count"]), _modes_names),
     StudyCompute("margins", MARGINS_KEYS, _margins, lambda prefix, r, p: _margins_columns(prefix, r),
-                 _margins_estimate, parse=_margins_entry),
+                 _margins_estimate, lambda plant, p, prefix: [f"{prefix}.{q}" for q in _MARGINS],
+                 parse=_margins_entry),
 )}

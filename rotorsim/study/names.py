@@ -6,7 +6,7 @@ constraints"; a tuned key path that is no key of the rig (``nowhere.x``) would r
 every case refused.  Both are the spec's mistake, refused before anything runs, with
 what there is to choose from.
 
-The columns are those :mod:`rotorsim.study.case` writes (its docstring lists them),
+The columns are those the computes declare (:mod:`rotorsim.study.computes`),
 named from the base plant's stations; tests/test_study_names.py checks them against
 the rows of real cases.
 """
@@ -14,42 +14,21 @@ from __future__ import annotations
 
 import re
 
-from ..columns import slug
 from ..errors import InputError, Problem
 from .case import prefixes
+from .computes import COMPUTES
 
 #: columns of each analysis that hold no number (not to minimize or constrain)
 _NOT_NUMBERS = ("stable", "unstable_ranges_rpm", "sensitivity_zone")
-_MARGINS = ("sensitivity_peak", "sensitivity_peak_hz", "sensitivity_peak_speed_rpm", "sensitivity_zone",
-            "loop_sensitivity_peak", "gain_margin_db", "gain_margin_speed_rpm", "phase_margin_deg",
-            "phase_margin_speed_rpm", "delay_margin_s", "delay_margin_speed_rpm")
-_STABILITY = ("least_damping_ratio", "least_damped_speed_rpm", "least_damped_frequency_hz", "stable",
-              "unstable_ranges_rpm")
 #: the most names a refusal lists
 SHOWN = 40
 
 
 def result_columns(plant, compute) -> list[str]:
-    """Every result column the computes make on ``plant``, in the order a row has them."""
-    from ..analysis.sweep import response_probes
-    out = []
-    for c, prefix in zip(compute, prefixes(compute)):
-        if c.analysis == "sweep":
-            for probe in response_probes(plant, c.params["at"]):
-                out += [f"{prefix}.{slug(probe.name)}.{q}" for q in
-                        ("peak_amplitude_m", "peak_speed_rpm", "amplification_factor")]
-        elif c.analysis == "stability":
-            out += [f"{prefix}.{q}" for q in _STABILITY]
-        elif c.analysis == "runup":      # no sensor: the run-up watches the imbalance positions
-            at = () if plant.sensors else plant.imbalance_positions
-            for probe in response_probes(plant, at):
-                out += [f"{prefix}.{slug(probe.name)}.{q}" for q in ("peak_envelope_m", "peak_speed_rpm")]
-        elif c.analysis == "modes":
-            for n in range(c.params["count"]):
-                out += [f"{prefix}.{n + 1}.frequency_hz", f"{prefix}.{n + 1}.damping_ratio"]
-        elif c.analysis == "margins":
-            out += [f"{prefix}.{q}" for q in _MARGINS]
-    return out
+    """Every result column the computes make on ``plant``, in the order a row has them (each
+    compute's declaration names its own: rotorsim/study/computes.py)."""
+    return [name for c, prefix in zip(compute, prefixes(compute))
+            for name in COMPUTES[c.analysis].column_names(plant, c.params, prefix)]
 
 
 def numeric_columns(columns) -> list[str]:
