@@ -14,3 +14,12 @@ def test_the_import_contracts_hold(monkeypatch):
     cli = pytest.importorskip("importlinter.cli", reason="import-linter is in the dev extra")
     monkeypatch.chdir(ROOT)
     assert cli.lint_imports(config_filename=str(ROOT / "pyproject.toml"), no_cache=True) == 0
+
+
+def test_only_the_command_line_and_the_papers_figures_call_the_package_facade():
+    # the facade (rotorsim/__init__.py) imports studies and analyses on first use: a module
+    # below it that imported it back would close a cycle that no contract above can name
+    grimp = pytest.importorskip("grimp", reason="import-linter's graph library")
+    graph = grimp.build_graph("rotorsim", "actuators")
+    callers = graph.find_modules_that_directly_import("rotorsim")
+    assert all(m.startswith(("rotorsim.cli", "rotorsim.reproduce")) for m in callers), sorted(callers)

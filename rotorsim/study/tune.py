@@ -197,7 +197,8 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
     -------
     TuneResult
     """
-    import rotorsim
+    from ..plant import build
+    from ..rig import load_rig
     from scipy.optimize import NonlinearConstraint, differential_evolution
 
     from ..rig.loader import read_rig_data
@@ -216,13 +217,13 @@ def tune(spec, engine: str | None = None, workers: int | None = None, scheduler:
     if engine not in ENGINES:
         raise InputError([Problem("engine", engine, "one of " + ", ".join(ENGINES), "tune")])
     base, _ = read_rig_data(spec.rig)
-    base_rig = rotorsim.load_rig(spec.rig, overrides=overrides)     # the base (with --set) must stand on its own
+    base_rig = load_rig(spec.rig, overrides=overrides)     # the base (with --set) must stand on its own
     base, _ = apply_overrides(base, overrides, str(spec.rig))
     context = CaseContext(base=base, source=str(spec.rig), compute=spec.compute)
     keys = [b.key for b in spec.vary]
     rows: list = []
     seen: dict = {}
-    base_plant = rotorsim.build(base_rig)
+    base_plant = build(base_rig)
     check_tuned_keys(base, spec.vary, spec.source, str(spec.rig))
     check_named_columns([("minimize", spec.minimize)] + [(f"subject_to[{i}]", c) for i, (c, _, _) in
                                                          enumerate(spec.subject_to)],
