@@ -98,3 +98,52 @@ def test_level1_verdicts():
     assert "log dec at qA = 0.05 < 0.1" in verdict(5.0, 1.0, 0.05)
     assert verdict(None, 1.0, 0.3).startswith("level I passed (Q0/qA >= 10")
     assert "region B" in verdict(5.0, 1.0, 0.3)
+
+
+def _overhung(disk_mass=6.0):
+    """A statically determinate two-bearing rotor with an overhung disk (bearings at 0 and
+    0.4 m, disk at 0.5 m): the lever rule gives the far bearing a negative load."""
+    return rig_from_dict({
+        "name": "overhung", "materials": {"steel": {"E": 2.07e11, "nu": 0.29, "rho": 7830.0}},
+        "shaft": [{"length": 0.4, "od": 0.025, "material": "steel", "elements": 8},
+                  {"length": 0.1, "od": 0.025, "material": "steel", "elements": 2}],
+        "disks": [{"name": "d", "x": 0.5, "mass": disk_mass, "Ip": 0.03, "Id": 0.015}],
+        "bearings": [{"name": "b1", "x": 0.0, "kxx": 2e7, "kyy": 2e7},
+                     {"name": "b2", "x": 0.4, "kxx": 2e7, "kyy": 2e7,
+                      "housing": {"mass": 10.0, "kxx": 1e6, "kyy": 1e6}}],
+    }, source="<overhung>")
+
+
+def test_static_loads_keep_their_sign_by_the_lever_rule():
+    # lever rule by hand: moments about b2 (x = 0.4) of the shaft (CG 0.25 m) and the disk (0.5 m)
+    shaft = 7830.0 * np.pi / 4 * 0.025 ** 2 * 0.5
+    b1 = (shaft * (0.4 - 0.25) - 6.0 * (0.5 - 0.4)) / 0.4
+    b2 = shaft + 6.0 - b1
+    assert b1 < 0                                              # the turbine-end bearing holds it down
+    p = build(_overhung())
+    loads = api617.bearing_static_loads_kg(p)
+    assert loads["b1"] == pytest.approx(b1, rel=1e-9) and loads["b2"] == pytest.approx(b2, rel=1e-9)
+    total = api617.total_mass_kg(p)
+    assert sum(loads.values()) == pytest.approx(total, rel=1e-9) == shaft + 6.0
+    flags = api617.load_flags(loads, total)
+    assert set(flags) == {"b1"} and "negatively loaded" in flags["b1"]
+    # a disk that puts the rotor's centre of gravity over b2: b1 unloaded, flagged
+    m0 = shaft * 0.15 / 0.1                                    # b1 = 0 by the lever rule
+    p0 = build(_overhung(m0))
+    l0 = api617.bearing_static_loads_kg(p0)
+    assert abs(l0["b1"]) < 1e-9 * m0
+    assert "unloaded" in api617.load_flags(l0, api617.total_mass_kg(p0))["b1"]
+
+
+def test_check_prints_signed_loads_and_flags_them(capsys):
+    from rotorsim.cli import main
+    assert main(["check", "rigs/nasa_lewis_avc.yaml", "--json"]) == 0
+    import json
+    d = json.loads(capsys.readouterr().out)
+    # lever rule on the rig's own numbers: shaft 0.5 m x 25 mm (CG 0.25 m), disk at 0.48 m
+    shaft = 7830.0 * np.pi / 4 * 0.025 ** 2 * 0.5
+    disk = 7830.0 * np.pi / 4 * (0.2 ** 2 - 0.025 ** 2) * 0.025
+    b1 = (shaft * 0.15 - disk * 0.08) / 0.4
+    assert d["bearing_static_loads_kg"]["b1"] == pytest.approx(b1, rel=1e-9)
+    assert b1 == pytest.approx(-0.4900516, abs=1e-7)          # the issue's -0.490 kg
+    assert "negatively loaded" in d["bearing_load_flags"]["b1"]

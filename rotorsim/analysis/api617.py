@@ -103,8 +103,12 @@ def total_mass_kg(plant) -> float:
 
 
 def bearing_static_loads_kg(plant) -> dict:
-    """Each bearing's share of the rotor's weight (kg), gravity along -y: the static
-    deflection K q = -g M e solved on the structure at rest, then each bearing's force."""
+    """Each bearing's share of the rotor's weight (kg, signed), gravity along -y: the static
+    deflection K q = -g M e solved on the structure at rest, then each bearing's force.
+
+    Positive: the bearing holds the shaft up (carries weight); negative: it holds the shaft
+    down (an overhung rotor's far bearing, by the lever rule).  On a rotor held by its
+    bearings alone the loads sum to its weight (:func:`total_mass_kg`)."""
     from scipy.sparse.linalg import spsolve
 
     from ..plant.frequency import bearing_force_rows
@@ -115,6 +119,23 @@ def bearing_static_loads_kg(plant) -> dict:
     out = {}
     for name in plant.bearing_names:
         kb, _, _ = bearing_force_rows(plant, name, "y", 0.0)
-        # the force the bearing exerts on the shaft is -kb q; its load is the opposite
-        out[name] = float(abs(kb @ q) / GRAVITY)
+        # the force the bearing exerts on the shaft is -kb q (upward +y when it carries weight)
+        out[name] = float(-(kb @ q) / GRAVITY)
+    return out
+
+
+UNLOADED_FRACTION = 0.01    # of the rotor's weight: below it a bearing counts as unloaded
+
+
+def load_flags(loads_kg: dict, total_kg: float) -> dict:
+    """``{bearing: why}`` for each bearing an engineer should look at: one that holds the
+    shaft down (negative load) or carries under 1 % of the rotor's weight (unloaded: a
+    fluid-film bearing's coefficients, which depend on its load, are then doubtful, and a
+    rolling element bearing may skid)."""
+    out = {}
+    for name, w in loads_kg.items():
+        if w < -UNLOADED_FRACTION * total_kg:
+            out[name] = f"negatively loaded ({w:.4g} kg): it holds the shaft down"
+        elif abs(w) <= UNLOADED_FRACTION * total_kg:
+            out[name] = f"unloaded ({w:.4g} kg, under 1 % of the rotor's {total_kg:.4g} kg)"
     return out

@@ -75,7 +75,7 @@ def report(rig, source: str) -> dict:
 def _masses_and_loads(rig) -> dict:
     """Total mass (shaft and disks, by hand) and each bearing's static load (the plant's
     statics, gravity along -y; None when the plant cannot be built)."""
-    from ..analysis.api617 import GRAVITY, bearing_static_loads_kg
+    from ..analysis.api617 import GRAVITY, bearing_static_loads_kg, load_flags
     from ..errors import InputError
     from ..plant import build
 
@@ -87,6 +87,7 @@ def _masses_and_loads(rig) -> dict:
         loads = None
     return {"total_mass_kg": shaft + disks, "shaft_mass_kg": shaft, "disk_mass_kg": disks,
             "bearing_static_loads_kg": loads,
+            "bearing_load_flags": None if loads is None else load_flags(loads, shaft + disks),
             "bearing_static_loads_n": None if loads is None else {k: v * GRAVITY for k, v in loads.items()}}
 
 
@@ -134,7 +135,10 @@ def run(args) -> int:
     loads = data["bearing_static_loads_n"]
     if loads:
         print("  static bearing loads (gravity along -y): " + ", ".join(
-            f"{b} {n:.4g} N ({data['bearing_static_loads_kg'][b]:.4g} kg)" for b, n in loads.items()))
+            f"{b} {n:.4g} N ({data['bearing_static_loads_kg'][b]:.4g} kg)" for b, n in loads.items())
+              + " (signed: positive holds the shaft up)")
+        for b, why in data["bearing_load_flags"].items():
+            print(f"  look at bearing {b}: {why}")
     import warnings
     for w in data["unit_warnings"]:
         warnings.warn(w + " (the rig is accepted as written)", RuntimeWarning)
