@@ -24,29 +24,36 @@ def unstable_subject(plant) -> str:
     return "the rotor" if not plant.actuators else f"the closed loop (AVC {'on' if plant.closed else 'off'})"
 
 
-def rotor_matrices(plant, speed_rpm, reduced=None):
+def rotor_matrices(plant, speed_rpm, reduced=None, added_stiffness=None):
     """``((M, D, K), basis)`` of the rotor at one speed: dense full-model matrices with no
-    basis, or ``reduced``'s with its Ritz basis."""
+    basis, or ``reduced``'s with its Ritz basis.  ``added_stiffness``: a free-DOF
+    stiffness added to K (projected on the basis), e.g. level I's cross-coupling."""
     if reduced is None:
-        return tuple(band_to_sparse(a, plant.mats.bw).toarray() for a in system_at(plant.mats, speed_rpm)), None
-    return reduced.matrices_at(speed_rpm), reduced.T
+        M, D, K = (band_to_sparse(a, plant.mats.bw).toarray() for a in system_at(plant.mats, speed_rpm))
+        basis = None
+    else:
+        (M, D, K), basis = reduced.matrices_at(speed_rpm), reduced.T
+    if added_stiffness is not None:
+        K = K + (added_stiffness if basis is None else basis.T @ added_stiffness @ basis)
+    return (M, D, K), basis
 
 
-def plant_poles(plant, speed_rpm, reduced=None) -> np.ndarray:
+def plant_poles(plant, speed_rpm, reduced=None, added_stiffness=None) -> np.ndarray:
     """Every eigenvalue of the plant's first-order state space at one speed (loop as the
     plant says; full model, or ``reduced``).  A sampled controller (``sample_rate_hz``):
     the exact ZOH discretization of the loop, its eigenvalues as ``s = ln(z)/T``
     (:mod:`rotorsim.plant.digital`)."""
-    (M, D, K), basis = rotor_matrices(plant, speed_rpm, reduced)
+    (M, D, K), basis = rotor_matrices(plant, speed_rpm, reduced, added_stiffness)
     if plant.closed and plant.controller.sampled:
         return sampled_poles(plant, M, D, K, basis)
     return first_order(plant, M, D, K, basis).poles()
 
 
-def plant_growing(plant, speed_rpm, reduced=None) -> tuple[np.ndarray, np.ndarray]:
+def plant_growing(plant, speed_rpm, reduced=None, added_stiffness=None) -> tuple[np.ndarray, np.ndarray]:
     """``(poles, growing mask)`` at one speed by the one rule (:func:`rotorsim.analysis.growth.judge`),
-    counting a reduced model's projection round-off (:meth:`ReducedRotor.data_error`)."""
-    (M, D, K), basis = rotor_matrices(plant, speed_rpm, reduced)
+    counting a reduced model's projection round-off (:meth:`ReducedRotor.data_error`);
+    ``added_stiffness`` as in :func:`rotor_matrices`."""
+    (M, D, K), basis = rotor_matrices(plant, speed_rpm, reduced, added_stiffness)
     if plant.closed and plant.controller.sampled:
         from ..plant.digital import sampled_closed_loop
         return judge_sampled(sampled_closed_loop(plant, M, D, K, basis)[0], plant.controller.sample_period)
