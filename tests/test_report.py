@@ -50,16 +50,23 @@ def test_report_numbers_of_friswell():
     speeds = [c["speed_rpm"] for c in d["criticals"]]
     assert speeds == pytest.approx([829.9, 2756.1], abs=0.5)
     for c in d["criticals"]:
-        assert set(c) == {"speed_rpm", "station", "amplification_factor", "separation_margin_pct",
-                          "required_margin_pct", "pass"}
+        assert set(c) == {"speed_rpm", "station", "unbalance_x_m", "unbalance_g_mm", "amplification_factor",
+                          "separation_margin_pct", "required_margin_pct", "pass"}
         assert c["amplification_factor"] is None                      # undamped: no finite AF
     # 2756 rpm is 25.3 % above 2200 rpm; an unbounded AF needs 26 %: fails, and the verdict says where
     top = d["criticals"][1]
     assert top["separation_margin_pct"] == pytest.approx(100 * (top["speed_rpm"] - 2200) / 2200)
     assert top["required_margin_pct"] == 26.0 and top["pass"] is False
-    assert "Table 3, row 2" in d["verdict"]
-    # Ur from the static loads (the rotor's weight on its journals) at the maximum continuous speed
-    assert res.cases[0].unbalance_kg_m == pytest.approx(6350e-6 * sum(d["bearing_static_loads_kg"].values()) / 2200)
+    assert d["verdict"] == "fail" and d["failed"] == ["separation margin of the critical at 2756 rpm (Table 3, row 2)"]
+    # no clearances, no level I stages: named as not assessed, with why
+    assert [a["item"] for a in d["not_assessed"]] == [
+        "scaled response against the running clearances (Table 4)", "level I stability (Table 5)"]
+    # 2 Ur, Ur = 6350 W / N g mm with W the rotor's weight (the sum of the journals' signed loads)
+    w = sum(d["bearing_static_loads_kg"].values())
+    assert w == pytest.approx(d["total_mass_kg"], rel=1e-9)
+    assert res.cases[0].unbalance_kg_m == pytest.approx(2 * 6350e-6 * w / 2200)
+    assert d["unbalance"] == pytest.approx({"multiple_of_ur": 2.0, "w_kg": w, "ur_g_mm": 6350 * w / 2200,
+                                            "applied_g_mm": 2 * 6350 * w / 2200})
     assert d["total_mass_kg"] == pytest.approx(api617.total_mass_kg(rotorsim.build(res_rig(data))))
     md = markdown(res)
     assert "## Table 3. Criticals" in md and "Table 3, row 2" in md
@@ -76,8 +83,10 @@ def test_report_of_friswell_has_every_section(tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["report", str(rig), "--out", str(out), "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert set(d) == {"criticals", "level1", "verdict"}
-    assert set(d["level1"]) == {"qa_n_per_m", "q0_n_per_m", "log_dec_at_qa", "verdict"}
+    assert set(d) == {"criticals", "level1", "verdict", "failed", "not_assessed"}
+    assert set(d["level1"]) == {"qa_n_per_m", "q0_n_per_m", "log_dec_at_qa", "verdict", "loop", "q0_pole",
+                                "at_qa_pole"}
+    assert d["level1"]["loop"] == "no controller"
     assert d["level1"]["qa_n_per_m"] == pytest.approx(1e5 * 3 * 9.55 * 1.4 / (0.3 * 0.02 * 2200))
     assert {p.name for p in out.iterdir()} == {"report.pdf", "report.json", "report.md"}
     pdf = (out / "report.pdf").read_bytes()
@@ -102,18 +111,38 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_report_of_the_avc_rig_has_the_closed_loop_pages(tmp_path):
+def test_report_of_the_avc_rig_judges_both_loop_states(tmp_path):
     out = tmp_path / "out"
     assert main(["report", "rigs/nasa_lewis_avc.yaml", "--min-rpm", "3000", "--max-rpm", "9000",
                  "--trip-rpm", "9900", "--out", str(out)]) == 0
     d = json.loads((out / "report.json").read_text())
-    assert d["closed_loop_unstable_ranges_rpm"] == []
+    # issue 18 item 3: no level I stages and no clearances were given: never "pass"
+    assert d["verdict"] in ("fail", "incomplete")
+    assert {a["item"] for a in d["not_assessed"]} == {"scaled response against the running clearances (Table 4)",
+                                                      "level I stability (Table 5)"}
+    loops = [s["loop"] for s in d["loop_states"]]
+    assert loops == ["loop closed (AVC on)", "controller failed (zero command)"]
+    for state in d["loop_states"]:
+        assert any(v["item"].endswith(f"[{state['loop']}]") for v in d["verdicts"])
+        for c in state["criticals"]:
+            m = api617.margin(c["speed_rpm"], c["amplification_factor"], 3000, 9000)
+            assert (m.separation_margin_pct, m.required_margin_pct, m.passed) == pytest.approx(
+                (c["separation_margin_pct"], c["required_margin_pct"], c["pass"]))
+    # the verdict is fail exactly when some check failed, and the failures are the failed checks
+    assert d["failed"] == [f"{v['item']} ({v['where']})" for v in d["verdicts"] if not v["pass"]]
+    assert d["verdict"] == ("fail" if d["failed"] else "incomplete")
+    assert d["closed_loop_unstable_ranges_rpm"] == d["loop_states"][0]["unstable_ranges_rpm"] == []
+    # signed static loads (lever rule: -0.490 kg on b1) and 2 Ur from the rotor's 7.975 kg
+    assert d["bearing_static_loads_kg"]["b1"] == pytest.approx(-0.4900516, abs=1e-6)
+    assert d["unbalance"]["w_kg"] == pytest.approx(7.97535, abs=1e-4)
+    assert d["unbalance"]["applied_g_mm"] == pytest.approx(2 * 6350 * 7.97535 / 9000, rel=1e-5)
     text = "\n".join(line for page in d["pdf_pages"] for line in page)
-    assert "Figure 6. Closed-loop stability" in text and "loop closed" in (out / "report.md").read_text()
-    (c,) = d["criticals"]
-    m = api617.margin(c["speed_rpm"], c["amplification_factor"], 3000, 9000)
-    assert (m.separation_margin_pct, m.required_margin_pct) == pytest.approx(
-        (c["separation_margin_pct"], c["required_margin_pct"]))
+    for fig in ("Figure 6a. Stability over speed (loop closed (AVC on))",
+                "Figure 6b. Stability over speed (controller failed (zero command))",
+                "Table 3b. Criticals (controller failed (zero command))"):
+        assert fig in text, fig
+    md = (out / "report.md").read_text()
+    assert f"**Verdict: {d['verdict'].upper()}**" in md and "NOT ASSESSED: level I stability" in md
 
 
 def test_clearance_check_against_an_independent_sweep():
@@ -124,8 +153,7 @@ def test_clearance_check_against_an_independent_sweep():
     (case,) = res.cases                     # no critical below 2500 rpm: one response over the range
     assert case.critical_rpm is None and "no damped critical speed" in res.notes[-1]
     # Ur from the rig's journal loads at 2000 rpm, placed at the report's antinode, swept by hand
-    loads = api617.bearing_static_loads_kg(rotorsim.build(rig_from_dict(data, source="<housing>")))
-    ur = 6350e-6 * sum(loads.values()) / 2000
+    ur = 2 * 6350e-6 * api617.total_mass_kg(rotorsim.build(rig_from_dict(data, source="<housing>"))) / 2000
     hand = dict(data, imbalance=[{"x": case.x, "amount": ur}])
     sw = rotorsim.sweep(rig_from_dict(hand, source="<hand>"), np.linspace(0, 2000, 201), at=[0.5], refine=False)
     from rotorsim.analysis.sweep import orbit_axes
@@ -134,3 +162,57 @@ def test_clearance_check_against_an_independent_sweep():
     assert c["scaled_m"] == pytest.approx(res.scc * a.max(), rel=1e-3)
     assert c["allowed_m"] == pytest.approx(0.75 * 3e-4) and c["pass"] == (c["scaled_m"] < c["allowed_m"])
     assert res.avl_m == pytest.approx(25.4e-6)                           # N = 2000 < 12000 rpm
+    # clearances given, no level I stages: incomplete, and it says why
+    assert res.verdict == ("fail" if res.failed else "incomplete")
+    assert res.not_assessed == [("level I stability (Table 5)", "no stage data given (analysis.level1.stages)")]
+
+
+def _page_texts(fig) -> str:
+    return "\n".join(str(t.get_text()) for t in fig.findobj(lambda a: hasattr(a, "get_text")))
+
+
+def test_first_page_says_incomplete_and_what_was_not_assessed():
+    from rotorsim.plots.report_pages import pages
+    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data["analysis"].update(operating={"min_rpm": 1000, "max_rpm": 2000, "trip_rpm": 2100})
+    res = report(rig_from_dict(data, source="<friswell>"))
+    assert res.verdict == "incomplete" and not res.failed          # 830 and 2756 rpm both clear 1000..2000
+    figs = pages(res)
+    first = " ".join(_page_texts(figs[0]).split())          # the page's wrapped lines, joined
+    assert "Verdict: INCOMPLETE" in first
+    assert len(res.not_assessed) == 2
+    for what, why in res.not_assessed:
+        assert " ".join(f"NOT ASSESSED {what}: {why}".split()) in first
+    import matplotlib.pyplot as plt
+    for f in figs:
+        plt.close(f)
+
+
+def test_report_of_the_simply_supported_shaft_says_the_map_is_not_applicable(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["report", "rigs/simply_supported.yaml", "--min-rpm", "1000", "--max-rpm", "3000",
+                 "--out", str(out), "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["verdict"] == "incomplete"
+    (cm,) = [a for a in d["not_assessed"] if a["item"].startswith("undamped critical speed map")]
+    assert "no bearings" in cm["why"]
+    full = json.loads((out / "report.json").read_text())
+    assert full["bearing_static_loads_kg"] == {} and full["criticals"] == []
+    assert full["models"]["critical_speed_map"] == "not applicable (no bearings)"
+
+
+@pytest.mark.parametrize("mass,code", [(-5.0, 2), (-0.05, 0)])
+def test_a_negative_bearing_mass_is_refused_or_reported(tmp_path, capsys, mass, code):
+    # -5 kg at x = 0 outweighs the shaft's own 1.3 kg there: an indefinite mass matrix;
+    # -0.05 kg does not: a rotor with a positive mass, reported
+    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data["bearings"][0].update(mxx=mass, myy=mass)
+    data["analysis"].update(operating={"min_rpm": 1000, "max_rpm": 2000})
+    path = tmp_path / "neg.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["report", str(path), "--json"]) == code
+    cap = capsys.readouterr()
+    if code == 2:
+        assert "bearings[0].mxx" in cap.err and "positive definite" in cap.err and "Traceback" not in cap.err
+    else:
+        assert json.loads(cap.out)["verdict"] in ("pass", "fail", "incomplete")

@@ -7,7 +7,8 @@ docs/report.md):
 - no separation margin is needed for AF < 2.5;
 - a critical below the minimum operating speed needs SM >= min(16, 17 (1 - 1/(AF - 1.5))) %;
 - one above the maximum continuous speed needs SM >= min(26, 10 + 17 (1 - 1/(AF - 1.5))) %;
-- Ur = 6350 W / N g mm (W the journal static load in kg, N the maximum continuous speed in rpm);
+- Ur = 6350 W / N g mm (W the journal static load in kg, N the maximum continuous speed in rpm),
+  the analysis applying 2 Ur;
 - Avl = min(25.4, 25.4 sqrt(12000 / N)) um peak-to-peak;
 - Scc = Avl / A1, bounded to 1 <= Scc <= 6.
 """
@@ -72,6 +73,14 @@ def margin(nc_rpm: float, af: float | None, min_rpm: float, max_rpm: float) -> M
 def api_unbalance_kg_m(load_kg: float, max_rpm: float) -> float:
     """Ur = 6350 W / N in g mm, returned in kg m (1 g mm = 1e-6 kg m)."""
     return 6350.0 * load_kg / max_rpm * 1e-6
+
+
+UNBALANCE_MULTIPLE = 2.0     # the analysis applies 2 Ur (API 617 8th ed. 4.8.2.7; 7th ed. 2.6.2.7)
+
+
+def analysis_unbalance_kg_m(load_kg: float, max_rpm: float) -> float:
+    """The unbalance of the unbalance response analysis: 2 Ur (docs/report.md), kg m."""
+    return UNBALANCE_MULTIPLE * api_unbalance_kg_m(load_kg, max_rpm)
 
 
 def vibration_limit_m(max_rpm: float) -> float:

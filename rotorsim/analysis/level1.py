@@ -157,8 +157,9 @@ class _Level1Solver:
             if not p.s.imag > 0:
                 continue
             phi = p.phi if basis is None else basis @ p.phi
-            work = sum(w * float(np.imag((vx @ phi) * np.conj(vy @ phi))) for (vx, vy), w in zip(self.rows, self.shares))
-            scale = sum(w * (abs(vx @ phi) ** 2 + abs(vy @ phi) ** 2) for (vx, vy), w in zip(self.rows, self.shares))
+            xy = [(vx @ phi, vy @ phi, w) for (vx, vy), w in zip(self.rows, self.shares)]
+            work = sum(w * float(np.imag(X * np.conj(Y))) for X, Y, w in xy)
+            scale = sum(w * (abs(X) ** 2 + abs(Y) ** 2) for X, Y, w in xy)
             out.append((p.s, work > 1e-9 * scale))
         return out
 

@@ -40,7 +40,8 @@ def run(args) -> int:
         except OSError as err:
             raise refuse("--out", args.out, f"a folder the results can be written to ({err.strerror or err})") from None
     if args.json:
-        print_text(json.dumps({k: data[k] for k in ("criticals", "level1", "verdict")}, indent=2))
+        print_text(json.dumps({k: data[k] for k in ("criticals", "level1", "verdict", "failed", "not_assessed")},
+                              indent=2))
     else:
         print_text(result.summary())
     return 0

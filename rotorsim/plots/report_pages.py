@@ -1,12 +1,11 @@
-"""The pages of ``rotorsim report``: figures for the PDF, and the same tables as text.
-
-Tables are numbered as the verdicts cite them: Table 1 rig summary, Table 2 damped
-modes, Table 3 criticals (AF / SM), Table 4 clearances (scaled response), Table 5
-level I; figures 1-6 likewise.
-"""
+"""The pages of ``rotorsim report``: figures for the PDF (the tables as text come from
+:mod:`rotorsim.plots.report_tables`, numbered as the verdicts cite them)."""
 from __future__ import annotations
 
+import numpy as np
+
 from .base import new_figure
+from .report_tables import markdown, model_lines, tables, text_table, verdict_lines  # noqa: F401
 
 PAGE = (8.27, 11.69)     # A4 portrait, inches
 UM = 1e-6
@@ -20,45 +19,7 @@ def _shade(ax, op, vertical=True):
     line(op["trip_rpm"], color="tab:green", ls="--", lw=0.9, label="trip speed")
 
 
-def tables(result) -> list:
-    """[(title, header, rows)] of every table, numbered as the verdicts cite them."""
-    out = [("Table 1. Rig summary", ["item", "value"], [list(r) for r in result.summary_rows])]
-    rows = []
-    for m in result.modes:
-        for i, (f, z, d, w) in enumerate(zip(m.frequency_hz, m.damping_ratio, m.log_dec, m.whirl)):
-            rows.append([f"{m.speed_rpm:g}", str(i + 1), f"{f:.3f}", f"{f * 60:.1f}", f"{z:.5f}", f"{d:.4f}", w])
-    out.append(("Table 2. Damped modes at the operating speeds",
-                ["speed rpm", "mode", "freq Hz", "freq cpm", "zeta", "log dec", "whirl"], rows))
-    rows = []
-    for c, case in zip(result.criticals(), [k for k in result.cases if k.peak is not None]):
-        af = f"{c['amplification_factor']:.3g}" if c["amplification_factor"] is not None else \
-            "unbounded" if not case.peak.converged else "n/a (no half-power band)"
-        rows.append([f"{c['speed_rpm']:.1f}", c["station"], f"{case.x:g}", f"{case.unbalance_kg_m * 1e6:.4g}",
-                     f"{2 * case.peak.amplitude / UM:.4g}", af, f"{c['separation_margin_pct']:.1f}",
-                     f"{c['required_margin_pct']:.1f}", "pass" if c["pass"] else "FAIL"])
-    out.append(("Table 3. Criticals: API unbalance response, amplification factor, separation margin",
-                ["Nc rpm", "station", "Ur at x m", "Ur g mm", "peak um pk-pk", "AF", "SM %", "needed %", ""], rows))
-    rows = [[f"{c['x']:g}", f"{c['diametral_m'] * 1e6:.4g}", f"{c['allowed_m'] * 1e6:.4g}",
-             f"{c['scaled_m'] * 1e6:.4g}", "pass" if c["pass"] else "FAIL"] for c in result.clearances] or \
-        [["none given (analysis.clearances)", "", "", "", ""]]
-    out.append((f"Table 4. Scaled response against 75 % of the diametral clearance\n(Scc = {result.scc:.3g}: "
-                f"Avl {result.avl_m / UM:.4g} um pk-pk, A1 {result.a1_m / UM:.4g} um pk-pk)",
-                ["x m", "clearance um", "75 % um", "scaled major axis um pk-pk", ""], rows))
-    if result.level1 is not None:
-        lv = result.level1
-        q0 = "> 10 qA" if lv.q0_n_per_m is None else f"{lv.q0_n_per_m:.4g}"
-        ratio = "> 10" if lv.ratio is None else f"{lv.ratio:.3g}"
-        out.append(("Table 5. Level I stability (API 617)", ["quantity", "value"],
-                    [["speed rpm", f"{lv.speed_rpm:g}"], ["qA N/m", f"{lv.qa_n_per_m:.4g}"], ["Q0 N/m", q0],
-                     ["Q0 / qA", ratio], ["log dec at qA", f"{lv.log_dec_at_qa:.4g}"], ["verdict", lv.verdict]]))
-    return out
-
-
-def _text_table(header, rows) -> str:
-    cells = [header] + [[str(c) for c in r] for r in rows]
-    width = [max(len(r[j]) for r in cells) for j in range(len(header))]
-    line = lambda r: "  ".join(c.ljust(w) for c, w in zip(r, width))   # noqa: E731
-    return "\n".join([line(header), "  ".join("-" * w for w in width)] + [line(r) for r in rows])
+_text_table = text_table
 
 
 def _wrap(text: str, width: int = 95) -> str:
@@ -82,20 +43,70 @@ def _text_page(title: str, blocks) -> object:
 
 def pages(result) -> list:
     """Every page of the report as a figure, in order."""
-    tabs = tables(result)
+    tabs = {t[0].split(".")[0]: t for t in tables(result)}
     op = result.operating
-    verdicts = "\n".join(f"{'pass' if ok else 'FAIL'}  {what}  -> {where}" for what, ok, where in result.verdicts())
     figs = [_text_page(f"{result.rig_name}: API 617 / API 684 lateral analysis", [
         ("Operating range", f"minimum {op['min_rpm']:g} rpm, maximum continuous {op['max_rpm']:g} rpm, "
                             f"trip {op['trip_rpm']:g} rpm; criticals sought up to {1.25 * op['trip_rpm']:g} rpm"),
-        ("Verdict: " + result.verdict.split(":")[0].upper(), _wrap(verdicts or "no checks")),
-        (tabs[0][0], _text_table(*tabs[0][1:])),
+        (f"Verdict: {result.verdict.upper()}" + ("  (not everything was assessed: see below)"
+                                                 if result.verdict == "incomplete" else ""),
+         _wrap("\n".join(verdict_lines(result)) or "no checks")),
+        ("Models", _wrap("\n".join(model_lines(result)))),
+        (tabs["Table 1"][0], _text_table(*tabs["Table 1"][1:])),
         ("Notes", _wrap("\n".join(result.notes) or "none")),
-        ("Conventions", _wrap("Amplitudes: peak-to-peak major axis of the orbit (2 a) where marked pk-pk; "
-                              "the sweeps' own plots are 0-peak. Gravity along -y for the static loads. "
-                              "Rules and clauses: docs/report.md."))])]
+        ("Conventions", _wrap(_conventions(result)))])]
+    if result.critical_map is not None:
+        figs.append(_critical_map_page(result))
+    figs.append(_campbell_page(result))
+    figs.append(_text_page("Damped modes", [(tabs["Table 2"][0], _text_table(*tabs["Table 2"][1:]))]))
+    for k, m in enumerate(result.modes):
+        fig = m.plot()
+        fig.set_size_inches(*PAGE)
+        what = "" if result.loops[0].poles is None else ", the rotor structure with the actuators detached"
+        fig.suptitle(f"Figure 3{'ab'[k]}. Mode shapes at {m.speed_rpm:g} rpm (normalized, largest "
+                     f"translation 1{what})", fontsize=10)
+        fig.tight_layout()
+        figs.append(fig)
+    figs.append(_unbalance_page(result))
+    blocks = [(t[0], _text_table(*t[1:])) for key, t in tabs.items() if key[:7] in ("Table 3", "Table 4")]
+    figs.append(_text_page("Unbalance response, margins and clearances", blocks))
+    lvs = [la for la in result.loops if la.level1 is not None]
+    if lvs:
+        fig, (ax, axt) = new_figure(2, 1, figsize=PAGE, gridspec_kw={"height_ratios": [2, 1.4]})
+        for la, style in zip(lvs, ("k.-", "r.--")):
+            _level1_axes(la.level1, ax, style, first=la is lvs[0])
+        ax.set_title("Figure 5. Level I stability: least log decrement of the modes Q feeds, against Q", fontsize=10)
+        axt.axis("off")
+        text = "\n\n".join(t[0] + "\n" + _wrap(_text_table(*t[1:]), 110) for key, t in tabs.items()
+                            if key.startswith("Table 5"))
+        axt.text(0, 1, text, family="monospace", fontsize=6.5, va="top")
+        fig.tight_layout()
+        figs.append(fig)
+    for la in result.loops:
+        fig = la.stability.plot()
+        fig.set_size_inches(*PAGE)
+        for ax in fig.axes:
+            _shade(ax, op)
+        k = "" if len(result.loops) == 1 else "ab"[result.loops.index(la)]
+        fig.axes[0].set_title(f"Figure 6{k}. Stability over speed ({la.loop})", fontsize=10)
+        fig.tight_layout()
+        figs.append(fig)
+    return figs
+
+
+def _conventions(result) -> str:
+    w = result.unbalance_w_kg
+    return ("Unbalance: 2 Ur per API 617 (Ur = 6350 W / N g mm, W = the rotor's mass "
+            f"{w:.4g} kg, N = {result.operating['max_rpm']:g} rpm), one at a time at the antinode of the mode "
+            "of each critical speed (Table 3: 'unbalance at x'), the response read at the probes (the shaft "
+            "sensors, else the journals: 'read at'). Amplitudes: peak-to-peak major axis of the orbit (2 a) "
+            "where marked pk-pk. Static loads signed, gravity along -y: positive holds the shaft up. "
+            "Rules and clauses: docs/report.md.")
+
+
+def _critical_map_page(result):
     fig, ax = new_figure(figsize=PAGE)
-    cm = result.critical_map
+    cm, op = result.critical_map, result.operating
     for m in range(cm.critical_speeds_rpm.shape[1]):
         ax.loglog(cm.stiffness_n_per_m, cm.critical_speeds_rpm[:, m], lw=1.5, label=f"critical {m + 1}")
     for j, kb in enumerate(cm.rig_bearing_stiffness_n_per_m):
@@ -103,95 +114,92 @@ def pages(result) -> list:
     _shade(ax, op, vertical=False)
     ax.set_xlabel("bearing stiffness (N/m), every bearing, isotropic")
     ax.set_ylabel("forward critical speed (rpm)")
-    ax.set_title("Figure 1. Undamped critical speed map with the operating range", fontsize=10)
+    ax.set_title("Figure 1. Undamped critical speed map with the operating range\n(" +
+                 result.models()["critical_speed_map"] + ")", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    figs.append(fig)
-    fig = result.campbell.plot()
-    fig.set_size_inches(*PAGE)
-    for ax in fig.axes:
-        _shade(ax, op)
-    fig.axes[0].set_title("Figure 2. Campbell diagram with the operating range", fontsize=10)
-    fig.axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    figs.append(fig)
-    figs.append(_text_page("Damped modes", [(tabs[1][0], _text_table(*tabs[1][1:]))]))
-    for k, m in enumerate(result.modes):
-        fig = m.plot()
-        fig.set_size_inches(*PAGE)
-        fig.suptitle(f"Figure 3{'ab'[k]}. Mode shapes at {m.speed_rpm:g} rpm (normalized, largest "
-                     "translation 1)", fontsize=10)
-        fig.tight_layout()
-        figs.append(fig)
-    figs.append(_unbalance_page(result))
-    figs.append(_text_page("Unbalance response, margins and clearances",
-                           [(tabs[2][0], _text_table(*tabs[2][1:])), (tabs[3][0], _text_table(*tabs[3][1:]))]))
-    if result.level1 is not None:
-        fig, (ax, axt) = new_figure(2, 1, figsize=PAGE, gridspec_kw={"height_ratios": [2, 1]})
-        _level1_axes(result.level1, ax)
-        ax.set_title("Figure 5. Level I stability: least forward log decrement against Q", fontsize=10)
-        axt.axis("off")
-        axt.text(0, 1, tabs[4][0] + "\n\n" + _wrap(_text_table(*tabs[4][1:]), 110), family="monospace",
-                 fontsize=7, va="top")
-        fig.tight_layout()
-        figs.append(fig)
-    if result.stability is not None:
-        fig = result.stability.plot()
+    return fig
+
+
+def _campbell_page(result):
+    op = result.operating
+    if result.campbell is not None:
+        fig = result.campbell.plot()
         fig.set_size_inches(*PAGE)
         for ax in fig.axes:
             _shade(ax, op)
-        fig.axes[0].set_title(f"Figure 6. Closed-loop stability ({result.stability.title})", fontsize=10)
+        fig.axes[0].set_title("Figure 2. Campbell diagram with the operating range (the rotor on its bearings)",
+                              fontsize=10)
+        fig.axes[0].legend(fontsize=8)
         fig.tight_layout()
-        figs.append(fig)
-    return figs
+        return fig
+    po = result.loops[0].poles
+    fig, (ax, az) = new_figure(2, 1, figsize=PAGE, sharex=True, gridspec_kw={"height_ratios": [3, 1.3]})
+    s = np.concatenate([np.full(f.size, sp) for sp, f in zip(po.speed_rpm, po.frequency_hz)])
+    f, z = np.concatenate(po.frequency_hz), np.concatenate(po.damping_ratio)
+    ax.scatter(s, f, c="k", s=5, label="poles (untracked)")
+    ax.plot(po.speed_rpm, po.speed_rpm / 60.0, "tab:red", lw=0.9, label="1X")
+    for c in result.loops[0].criticals():
+        ax.plot([c["speed_rpm"]], [c["speed_rpm"] / 60.0], "rv", ms=6)
+    az.scatter(s, z, c="k", s=5)
+    az.axhline(0.0, color="tab:red", lw=0.8)
+    for a in (ax, az):
+        _shade(a, op)
+        a.grid(alpha=0.3)
+    ax.set_ylim(0, po.max_frequency_hz)
+    ax.set_ylabel("damped natural frequency (Hz)")
+    az.set_ylabel("damping ratio")
+    az.set_yscale("symlog", linthresh=1e-3)
+    az.set_xlabel("speed (rpm)")
+    ax.set_title(f"Figure 2. Campbell diagram: every pole of the plant up to {po.max_frequency_hz:.4g} Hz, "
+                 f"{po.loop}\n(triangles: the critical speeds of Table 3{'a' if len(result.loops) > 1 else ''})",
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
 
 
-def _level1_axes(lv, ax):
-    from .level1 import plot_level1
-    plot_level1(lv, ax=ax)
+def _level1_axes(lv, ax, style="k.-", first=True):
+    qa = lv.qa_n_per_m
+    ax.plot(lv.q_n_per_m / qa, lv.log_dec, style, label=f"{lv.loop}")
+    if lv.q0_n_per_m is not None:
+        ax.plot([lv.q0_n_per_m / qa], [0.0], "v", color=style[0], ms=7,
+                label=f"Q0 = {lv.q0_n_per_m:.4g} N/m ({lv.loop})")
+    if first:
+        ax.axhline(0.1, color="tab:orange", lw=0.8, ls="--", label="log dec 0.1 (at qA)")
+        ax.axhline(0.0, color="tab:red", lw=0.8)
+        ax.axvline(1.0, color="tab:blue", lw=0.8, ls=":", label=f"qA = {qa:.4g} N/m")
+        ax.axvline(2.0, color="tab:gray", lw=0.8, ls=":", label="Q/qA = 2")
+    ax.set_xlabel("applied cross-coupled stiffness Q / qA")
+    ax.set_ylabel(f"log decrement (modes up to {lv.max_frequency_hz:.4g} Hz)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
 
 
 def _unbalance_page(result):
-    n = max(1, len(result.cases))
-    fig, axes = new_figure(n, 1, figsize=PAGE, squeeze=False)
-    for ax, case in zip(axes[:, 0], result.cases):
+    from ..analysis.sweep import orbit_axes
+    cases = [(la, c) for la in result.loops for c in la.cases]
+    fig, axes = new_figure(max(1, len(cases)), 1, figsize=PAGE, squeeze=False)
+    for ax, (la, case) in zip(axes[:, 0], cases):
         res = case.sweep
         for name in sorted({p.name.rsplit(" ", 1)[0] for p in res.probes if p.name.startswith("x=")}):
-            from ..analysis.sweep import orbit_axes
             a = orbit_axes(res.station(f"{name} x"), res.station(f"{name} y"))[0]
             ax.semilogy(res.speed_rpm, 2 * a / UM, lw=1.1, label=f"{name} m")
         _shade(ax, result.operating)
         if case.peak is not None:
             ax.plot([case.peak.speed_rpm], [2 * case.peak.amplitude / UM], "kv", ms=5)
-        ax.set_ylabel("major axis (um pk-pk)")
+        ax.set_ylabel("major axis (um pk-pk)", fontsize=8)
         which = "no critical in range" if case.critical_rpm is None else \
             f"antinode of the mode at {case.critical_rpm:.0f} rpm"
-        ax.set_title(f"Ur = {case.unbalance_kg_m * 1e6:.4g} g mm at x = {case.x:g} m ({which})", fontsize=9)
+        ax.set_title(f"{la.loop}: 2 Ur = {case.unbalance_kg_m * 1e6:.4g} g mm at x = {case.x:g} m ({which})",
+                     fontsize=8)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7, ncol=3)
+        ax.legend(fontsize=6, ncol=3)
     axes[-1, 0].set_xlabel("speed (rpm)")
-    fig.suptitle("Figure 4. API unbalance responses (refined sweeps; Table 3)", fontsize=10)
+    fig.suptitle("Figure 4. API unbalance responses at the probes (refined sweeps; Table 3)", fontsize=10)
     fig.tight_layout()
     return fig
-
-
-def markdown(result) -> str:
-    """The report's Markdown twin: the same tables and verdicts as the PDF."""
-    lines = [f"# {result.rig_name}: API 617 / API 684 lateral analysis", "",
-             f"Operating range {result.operating['min_rpm']:g}..{result.operating['max_rpm']:g} rpm, trip "
-             f"{result.operating['trip_rpm']:g} rpm.", "", f"**Verdict: {result.verdict}**", ""]
-    for what, ok, where in result.verdicts():
-        lines.append(f"- {'pass' if ok else 'FAIL'}: {what} ({where})")
-    for title, header, rows in tables(result):
-        lines += ["", f"## {title.replace(chr(10), ' ')}", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-        lines += ["| " + " | ".join(str(c).replace("|", "/") for c in r) + " |" for r in rows]
-    if result.stability is not None:
-        rng = ", ".join(f"{a:.1f}..{b:.1f}" for a, b in result.stability.unstable_ranges) or "none"
-        lines += ["", "## Figure 6. Closed-loop stability", "", f"Unstable ranges (rpm): {rng}."]
-    if result.notes:
-        lines += ["", "## Notes", ""] + [f"- {n}" for n in result.notes]
-    return "\n".join(lines) + "\n"
 
 
 def sections(fig) -> list:
