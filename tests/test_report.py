@@ -216,3 +216,31 @@ def test_a_negative_bearing_mass_is_refused_or_reported(tmp_path, capsys, mass, 
         assert "bearings[0].mxx" in cap.err and "positive definite" in cap.err and "Traceback" not in cap.err
     else:
         assert json.loads(cap.out)["verdict"] in ("pass", "fail", "incomplete")
+
+
+def test_report_of_the_simply_supported_shaft_finds_its_critical():
+    # Euler-Bernoulli pinned-pinned: w1 = (pi / L)^2 sqrt(E I / (rho A)), I / A = d^2 / 16, L = 1 m;
+    # Timoshenko's shear and the synchronous whirl's gyroscopic stiffening move it by under 0.5 %
+    w1 = np.pi ** 2 * np.sqrt(2.1e11 * 0.05 ** 2 / 16 / 7800.0)
+    res = report(rotorsim.load_rig("rigs/simply_supported.yaml"), 3000, 6000, 6500)
+    (c,) = res.criticals()
+    assert c["speed_rpm"] == pytest.approx(w1 * 60 / (2 * np.pi), rel=5e-3)
+    assert c["station"] == "x=0.5" and c["unbalance_x_m"] == 0.5       # read and placed mid-span
+    assert res.verdict == "fail" and res.failed == [f"separation margin of the critical at "
+                                                    f"{c['speed_rpm']:.0f} rpm (Table 3, row 1)"]
+
+
+def test_report_level1_for_both_loop_states_is_the_stability_onset():
+    from level1_helpers import N, STAGES, onset_by_bearings, two_disk
+    rig = two_disk(analysis={"operating": {"min_rpm": 2000, "max_rpm": N, "trip_rpm": 3300},
+                              "level1": {"stages": STAGES}})
+    res = report(rig)
+    qa = res.level1.qa_n_per_m
+    d = res.to_dict()
+    for state, avc in zip(d["loop_states"], (True, False)):
+        assert state["level1"]["loop"] == state["loop"]
+        assert state["level1"]["q0_n_per_m"] == pytest.approx(onset_by_bearings(avc, 10 * qa), rel=1e-6)
+    assert [v["where"] for v in d["verdicts"] if v["item"].startswith("level I")] == ["Table 5a", "Table 5b"]
+    md = markdown(res)
+    assert "## Table 5a. Level I stability (API 617), loop closed (AVC on)" in md
+    assert "## Table 5b. Level I stability (API 617), controller failed (zero command)" in md

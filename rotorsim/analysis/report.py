@@ -123,7 +123,7 @@ class ReportResult:
     def models(self) -> dict:
         """Which model each table and figure comes from."""
         first = self.loops[0].loop
-        passive = "the rotor on its bearings (no actuators)"
+        passive = "the rotor on its " + ("bearings" if self.static_loads_kg else "supports") + " (no actuators)"
         return {"critical_speed_map": "not applicable (no bearings)" if self.critical_map is None else
                 "the rotor alone, actuators detached, every bearing isotropic and undamped, its stiffness swept",
                 "campbell": passive if self.campbell is not None else f"the plant's poles, {first}",
@@ -202,9 +202,10 @@ def check_mass(rig, plant, speeds) -> None:
 
 
 def probe_positions(plant) -> list:
-    """Where the response is read: the shaft sensors, else the bearings (journals)."""
+    """Where the response is read: the shaft sensors, else the bearings (journals), else
+    (ideal supports only) every shaft node."""
     xs = sorted({st.x for st in plant.sensor_stations if getattr(st, "x", None) is not None})
-    return xs or sorted({float(b.x) for b in plant.bearings})
+    return xs or sorted({float(b.x) for b in plant.bearings}) or sorted(set(map(float, plant.layout.mesh.node_x)))
 
 
 def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) -> ReportResult:
@@ -233,7 +234,8 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
     for b, why in api617.load_flags(loads, total).items():
         notes.append(f"look at bearing {b}: {why}")
     if rig.supports:
-        notes.append("ideal supports carry part of the weight: the bearing loads do not sum to the rotor's")
+        notes.append("ideal supports carry part of the weight: the bearing loads do not sum to the rotor's"
+                     if rig.bearings else "ideal supports carry the weight (no bearings)")
     cmap = None
     if rig.bearings:
         kb = [abs(float(b.coefficient("kxx").at(op["max_rpm"]))) for b in rig.bearings]

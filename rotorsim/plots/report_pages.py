@@ -99,8 +99,8 @@ def _conventions(result) -> str:
     return ("Unbalance: 2 Ur per API 617 (Ur = 6350 W / N g mm, W = the rotor's mass "
             f"{w:.4g} kg, N = {result.operating['max_rpm']:g} rpm), one at a time at the antinode of the mode "
             "of each critical speed (Table 3: 'unbalance at x'), the response read at the probes (the shaft "
-            "sensors, else the journals: 'read at'). Amplitudes: peak-to-peak major axis of the orbit (2 a) "
-            "where marked pk-pk. Static loads signed, gravity along -y: positive holds the shaft up. "
+            "sensors, else the journals, else every shaft node: 'read at'). Amplitudes: peak-to-peak major "
+            "axis of the orbit (2 a) where marked pk-pk. Static loads signed, gravity along -y: positive holds the shaft up. "
             "Rules and clauses: docs/report.md.")
 
 
