@@ -104,7 +104,12 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
     assert main(["report", str(rig)]) == 2
     assert "analysis.operating" in capsys.readouterr().err
     assert main(["report", str(rig), "--min-rpm", "3000", "--max-rpm", "2000"]) == 2
-    assert "0 < min_rpm <= max_rpm <= trip_rpm" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    # the flags given are named, not a rig key, and the trip speed defaulted says so
+    assert "--min-rpm and --max-rpm" in err and "0 < min_rpm <= max_rpm <= trip_rpm" in err
+    assert "analysis.operating" not in err and "trip_rpm (not given: --max-rpm) = 2000" in err
+    assert main(["report", str(rig), "--min-rpm", "1000", "--max-rpm", "3000", "--trip-rpm", "2000"]) == 2
+    assert "--max-rpm and --trip-rpm" in capsys.readouterr().err
     bad = _friswell(tmp_path, {"operating": {"min_rpm": 100, "max_rpm": 50}})
     assert main(["report", str(bad)]) == 2
     assert "analysis.operating.max_rpm" in capsys.readouterr().err

@@ -155,21 +155,28 @@ def _suffix(result, la) -> str:
 
 
 def operating_range(rig, min_rpm=None, max_rpm=None, trip_rpm=None) -> dict:
-    """The operating range from the arguments, else the rig's ``analysis.operating``."""
+    """The operating range from the arguments, else the rig's ``analysis.operating``; a
+    refusal names where each number came from (the flag or the rig key)."""
     given = dict(rig.analysis.get("operating", {}))
+    where = {k: f"analysis.operating.{k}" for k in given}
     for key, v in (("min_rpm", min_rpm), ("max_rpm", max_rpm), ("trip_rpm", trip_rpm)):
         if v is not None:
             given[key] = float(v)
+            where[key] = "--" + key.replace("_", "-")
     if "trip_rpm" not in given and "max_rpm" in given:
         given["trip_rpm"] = given["max_rpm"]
+        where["trip_rpm"] = f"trip_rpm (not given: {where['max_rpm']})"
     missing = [k for k in ("min_rpm", "max_rpm") if k not in given]
     if missing:
         raise InputError([Problem("analysis.operating", None, "an operating range: analysis.operating: {min_rpm, "
                                   "max_rpm, trip_rpm} in the rig, or --min-rpm --max-rpm [--trip-rpm]", rig.source)])
     lo, hi, trip = given["min_rpm"], given["max_rpm"], given["trip_rpm"]
     if not 0 < lo <= hi <= trip:
-        raise InputError([Problem("analysis.operating", f"{lo:g}, {hi:g}, {trip:g}",
-                                  "0 < min_rpm <= max_rpm <= trip_rpm", rig.source)])
+        names = ", ".join(f"{where[k]} = {given[k]:g}" for k in ("min_rpm", "max_rpm", "trip_rpm"))
+        pair = ("min_rpm", "max_rpm") if not 0 < lo <= hi else ("max_rpm", "trip_rpm")
+        keys = " and ".join(dict.fromkeys(where[k].split(" (")[0] for k in pair))
+        raise InputError([Problem(keys, names, "0 < min_rpm <= max_rpm <= trip_rpm (minimum, maximum continuous "
+                                  "and trip speed)", rig.source)])
     return {"min_rpm": lo, "max_rpm": hi, "trip_rpm": trip}
 
 
