@@ -50,8 +50,9 @@ def test_report_numbers_of_friswell():
     speeds = [c["speed_rpm"] for c in d["criticals"]]
     assert speeds == pytest.approx([829.9, 2756.1], abs=0.5)
     for c in d["criticals"]:
-        assert set(c) == {"speed_rpm", "station", "unbalance_x_m", "unbalance_g_mm", "amplification_factor",
-                          "separation_margin_pct", "required_margin_pct", "pass"}
+        assert set(c) == {"speed_rpm", "station", "unbalance_x_m", "unbalance_g_mm", "unbalance_w_kg",
+                          "unbalance_basis", "amplification_factor", "separation_margin_pct",
+                          "required_margin_pct", "pass"}
         assert c["amplification_factor"] is None                      # undamped: no finite AF
     # 2756 rpm is 25.3 % above 2200 rpm; an unbounded AF needs 26 %: fails, and the verdict says where
     top = d["criticals"][1]
@@ -249,3 +250,21 @@ def test_report_level1_for_both_loop_states_is_the_stability_onset():
     md = markdown(res)
     assert "## Table 5a. Level I stability (API 617), loop closed (AVC on)" in md
     assert "## Table 5b. Level I stability (API 617), controller failed (zero command)" in md
+
+
+def test_an_overhung_mode_gets_2_ur_of_the_overhung_mass():
+    # API 617: for a mode whose largest deflection is at the shaft's end, W is the overhung
+    # mass (the rotor outboard of the bearing): here the 0.1 m of 25 mm shaft beyond b2 and the
+    # 6 kg disk, by hand
+    import sys
+    sys.path.insert(0, "tests")
+    from test_api617 import _overhung
+    overhung = 7830.0 * np.pi / 4 * 0.025 ** 2 * 0.1 + 6.0
+    res = report(_overhung(), 3000, 4000, 4200)
+    (c,) = res.criticals()                                  # the disk's mode near 2050 rpm
+    assert c["unbalance_x_m"] == 0.5 and c["unbalance_basis"] == "overhung mass outboard of x = 0.4 m"
+    assert c["unbalance_w_kg"] == pytest.approx(overhung, rel=1e-12)
+    assert c["unbalance_g_mm"] == pytest.approx(2 * 6350 * overhung / 4000, rel=1e-12)
+    # a mode between the bearings takes the rotor's mass
+    total = api617.total_mass_kg(rotorsim.build(_overhung()))
+    assert api617.unbalance_weight_kg(_overhung(), 0.2, total) == (total, "the rotor's mass (sum of the journal loads)")

@@ -95,6 +95,33 @@ def scale_factor(avl_m: float, a1_m: float) -> float:
     return float(min(SCC_MAX, max(SCC_MIN, avl_m / a1_m)))
 
 
+def mass_outboard_kg(rig, x_bearing: float, side: int, x_start: float = 0.0) -> float:
+    """The rotor's mass outboard of a bearing at ``x_bearing`` (``side`` -1: towards the
+    shaft's start, +1: towards its end): shaft sections by their geometry and the disks
+    beyond the bearing, the overhung mass API 617 bases an overhung mode's unbalance on."""
+    out, x = 0.0, float(x_start)
+    for sec in rig.shaft:
+        a, b = x, x + sec.length
+        lo, hi = (a, min(b, x_bearing)) if side < 0 else (max(a, x_bearing), b)
+        if hi > lo:
+            out += sec.material.rho * np.pi / 4 * (sec.od ** 2 - sec.id ** 2) * (hi - lo)
+        x = b
+    return out + float(sum(d.mass for d in rig.disks if (d.x - x_bearing) * side > 0))
+
+
+def unbalance_weight_kg(rig, x_unbalance: float, total_kg: float, x_start: float = 0.0) -> tuple[float, str]:
+    """``(W, basis)`` of Ur for a mode whose largest deflection is at ``x_unbalance``: the
+    overhung mass when that is outboard of the end bearings (API 617: "for bending modes
+    where the maximum deflection occurs at the shaft ends, the overhung mass"), else the
+    sum of the journal loads, the rotor's mass."""
+    xs = [float(b.x) for b in rig.bearings]
+    if xs and x_unbalance < min(xs):
+        return mass_outboard_kg(rig, min(xs), -1, x_start), f"overhung mass outboard of x = {min(xs):g} m"
+    if xs and x_unbalance > max(xs):
+        return mass_outboard_kg(rig, max(xs), +1, x_start), f"overhung mass outboard of x = {max(xs):g} m"
+    return total_kg, "the rotor's mass (sum of the journal loads)"
+
+
 # -- statics ------------------------------------------------------------------------------------
 def _shaft_y(plant) -> np.ndarray:
     """Free-DOF vector of a unit rigid translation of the shaft in y (housings at rest)."""

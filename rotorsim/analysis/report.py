@@ -111,7 +111,8 @@ class ReportResult:
                 "unbalance": {"multiple_of_ur": api617.UNBALANCE_MULTIPLE, "w_kg": self.unbalance_w_kg,
                               "ur_g_mm": 1e6 * api617.api_unbalance_kg_m(self.unbalance_w_kg,
                                                                          self.operating["max_rpm"]),
-                              "applied_g_mm": 1e6 * first.cases[0].unbalance_kg_m},
+                              "applied_g_mm": 1e6 * api617.analysis_unbalance_kg_m(self.unbalance_w_kg,
+                                                                                   self.operating["max_rpm"])},
                 "avl_m_pk_pk": self.avl_m, "a1_m_pk_pk": first.a1_m, "scc": first.scc,
                 "clearances": [dict(c) for c in first.clearances],
                 "closed_loop_unstable_ranges_rpm": None if not first.loop.startswith("loop closed") else
@@ -262,9 +263,13 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
     stages = rig.analysis["level1"]["stages"] if "level1" in rig.analysis else None
     if stages is None:
         not_assessed.append(("level I stability (Table 5)", "no stage data given (analysis.level1.stages)"))
-    ur = api617.analysis_unbalance_kg_m(total, op["max_rpm"])
+    x0 = float(plant.layout.mesh.node_x[0])
+
+    def unbalance(x):
+        w, basis = api617.unbalance_weight_kg(rig, x, total, x0)
+        return api617.analysis_unbalance_kg_m(w, op["max_rpm"]), w, basis
     states = [True, False] if plant.controller is not None else [None]
-    loops = [assess(plant.with_avc(a) if a is not None else plant, op, probes, clear, stages, ur, points)
+    loops = [assess(plant.with_avc(a) if a is not None else plant, op, probes, clear, stages, unbalance, points)
              for a in states]
     for la in loops:
         notes += [f"{n} ({la.loop})" for n in la.notes]

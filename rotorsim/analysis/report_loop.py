@@ -33,6 +33,8 @@ class UnbalanceCase:
     station: str = ""                 # where the peak is largest
     peak: object = None               # peaks.Peak
     margin: object = None             # api617.Margin
+    w_kg: float = 0.0                 # the W of its Ur
+    basis: str = ""                   # what W is (api617.unbalance_weight_kg)
 
 
 @dataclass
@@ -54,7 +56,8 @@ class LoopAssessment:
                 continue
             m = c.margin
             out.append({"speed_rpm": c.peak.speed_rpm, "station": c.station, "unbalance_x_m": c.x,
-                        "unbalance_g_mm": c.unbalance_kg_m * 1e6,
+                        "unbalance_g_mm": c.unbalance_kg_m * 1e6, "unbalance_w_kg": c.w_kg,
+                        "unbalance_basis": c.basis,
                         "amplification_factor": c.peak.amplification_factor,
                         "separation_margin_pct": m.separation_margin_pct,
                         "required_margin_pct": m.required_margin_pct, "pass": bool(m.passed)})
@@ -149,9 +152,10 @@ def largest_pk_pk(res, xs, lo, hi) -> float:
     return out
 
 
-def assess(plant, op, probes, clear, stages, unbalance_kg_m: float, points: int = 201,
+def assess(plant, op, probes, clear, stages, unbalance, points: int = 201,
            max_frequency_hz: float | None = None) -> LoopAssessment:
-    """Everything the report judges for the plant's loop state (module docstring)."""
+    """Everything the report judges for the plant's loop state (module docstring).
+    ``unbalance(x)``: ``(amount kg m, W kg, basis)`` of the unbalance placed at ``x``."""
     from .level1 import level1
     from .stability import stability
     from .sweep import sweep
@@ -162,13 +166,13 @@ def assess(plant, op, probes, clear, stages, unbalance_kg_m: float, points: int 
     # the operating range's ends on the grid: A1 and the clearances are judged up to them
     speeds = np.union1d(np.linspace(0.0, SWEEP_FACTOR * op["trip_rpm"], points),
                         [op["min_rpm"], op["max_rpm"], op["trip_rpm"]])
-    ur = unbalance_kg_m
     cases, notes, unseen = [], [], []
     for nc, _zeta in damped_criticals(plant, 1.0, top):
         x = antinode(plant, nc)
+        ur, w, basis = unbalance(x)
         p2 = replace(plant, imbalance=imbalance_at(plant, x, ur), imbalance_positions=(x,))
         res = sweep(p2, speeds, at=at)
-        case = UnbalanceCase(critical_rpm=nc, x=x, unbalance_kg_m=ur, sweep=res)
+        case = UnbalanceCase(critical_rpm=nc, x=x, unbalance_kg_m=ur, sweep=res, w_kg=w, basis=basis)
         best = None
         for i, pr in enumerate(res.probes):
             if pr.name.startswith("x=") and float(pr.name[2:].split()[0]) in probes:
@@ -188,8 +192,10 @@ def assess(plant, op, probes, clear, stages, unbalance_kg_m: float, points: int 
                      "or heavily damped): " + ", ".join(unseen))
     if not cases:   # no critical in range: the response over the range still bounds A1 and the clearances
         x = antinode(plant, op["max_rpm"])
+        ur, w, basis = unbalance(x)
         p2 = replace(plant, imbalance=imbalance_at(plant, x, ur), imbalance_positions=(x,))
-        cases.append(UnbalanceCase(critical_rpm=None, x=x, unbalance_kg_m=ur, sweep=sweep(p2, speeds, at=at)))
+        cases.append(UnbalanceCase(critical_rpm=None, x=x, unbalance_kg_m=ur, sweep=sweep(p2, speeds, at=at),
+                                   w_kg=w, basis=basis))
         notes.append(f"no damped critical speed up to {top:g} rpm: one API unbalance response, at the antinode "
                      f"x = {x:g} m of the mode nearest 1X at {op['max_rpm']:g} rpm")
     avl = api617.vibration_limit_m(op["max_rpm"])

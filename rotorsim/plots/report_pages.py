@@ -97,7 +97,8 @@ def pages(result) -> list:
 def _conventions(result) -> str:
     w = result.unbalance_w_kg
     return ("Unbalance: 2 Ur per API 617 (Ur = 6350 W / N g mm, W = the rotor's mass "
-            f"{w:.4g} kg, N = {result.operating['max_rpm']:g} rpm), one at a time at the antinode of the mode "
+            f"{w:.4g} kg, for a mode whose largest deflection is outboard of the end bearings the overhung "
+            f"mass: Table 3 'W'; N = {result.operating['max_rpm']:g} rpm), one at a time at the antinode of the mode "
             "of each critical speed (Table 3: 'unbalance at x'), the response read at the probes (the shaft "
             "sensors, else the journals, else every shaft node: 'read at'). Amplitudes: peak-to-peak major "
             "axis of the orbit (2 a) where marked pk-pk. Static loads signed, gravity along -y: positive holds the shaft up. "

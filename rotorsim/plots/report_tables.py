@@ -40,13 +40,15 @@ def tables(result) -> list:
         for c, case in zip(la.criticals(), [c for c in la.cases if c.peak is not None]):
             af = f"{c['amplification_factor']:.3g}" if c["amplification_factor"] is not None else \
                 "unbounded" if not case.peak.converged else "n/a (no half-power band)"
-            rows.append([f"{c['speed_rpm']:.1f}", c["station"], f"{case.x:g}", f"{case.unbalance_kg_m * 1e6:.4g}",
+            rows.append([f"{c['speed_rpm']:.1f}", c["station"], f"{case.x:g}", f"{case.w_kg:.4g}"
+                         + ("" if case.basis.startswith("the rotor") else " (overhung)"),
+                         f"{case.unbalance_kg_m * 1e6:.4g}",
                          f"{2 * case.peak.amplitude / UM:.4g}", af, f"{c['separation_margin_pct']:.1f}",
                          f"{c['required_margin_pct']:.1f}", "pass" if c["pass"] else "FAIL"])
         if not rows:
-            rows = [["no critical speed up to 1.25 trip", "", "", "", "", "", "", "", ""]]
+            rows = [["no critical speed up to 1.25 trip", "", "", "", "", "", "", "", "", ""]]
         out.append((f"Table 3{k}. Criticals ({la.loop}): 2 Ur unbalance response, amplification factor, "
-                    "separation margin", ["Nc rpm", "read at", "unbalance at x m", "2 Ur g mm", "peak um pk-pk",
+                    "separation margin", ["Nc rpm", "read at", "unbalance at x m", "W kg", "2 Ur g mm", "peak um pk-pk",
                                           "AF", "SM %", "needed %", ""], rows))
     for la in result.loops:
         k = _suffix(result, la)
