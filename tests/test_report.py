@@ -117,7 +117,8 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_report_of_the_avc_rig_judges_both_loop_states(tmp_path):
+def test_report_of_the_avc_rig_has_the_closed_loop_pages(tmp_path):
+    """The closed loop and the controller failed, each judged and labelled (issue 18 item 3)."""
     out = tmp_path / "out"
     assert main(["report", "rigs/nasa_lewis_avc.yaml", "--min-rpm", "3000", "--max-rpm", "9000",
                  "--trip-rpm", "9900", "--out", str(out)]) == 0

@@ -47,7 +47,7 @@ def tables(result) -> list:
                          f"{c['required_margin_pct']:.1f}", "pass" if c["pass"] else "FAIL"])
         if not rows:
             rows = [["no critical speed up to 1.25 trip", "", "", "", "", "", "", "", "", ""]]
-        out.append((f"Table 3{k}. Criticals ({la.loop}): 2 Ur unbalance response, amplification factor, "
+        out.append((f"Table 3{k}. Criticals ({la.loop})\n2 Ur unbalance response, amplification factor, "
                     "separation margin", ["Nc rpm", "read at", "unbalance at x m", "W kg", "2 Ur g mm", "peak um pk-pk",
                                           "AF", "SM %", "needed %", ""], rows))
     for la in result.loops:
