@@ -269,3 +269,30 @@ def test_an_overhung_mode_gets_2_ur_of_the_overhung_mass():
     # a mode between the bearings takes the rotor's mass
     total = api617.total_mass_kg(rotorsim.build(_overhung()))
     assert api617.unbalance_weight_kg(_overhung(), 0.2, total) == (total, "the rotor's mass (sum of the journal loads)")
+
+
+def test_level1_between_2_and_10_lists_the_gas_density_chart_as_not_assessed():
+    # a Jeffcott rotor (rigid shaft, 2 x 1e6 N/m, 2 x 1000 N s/m): Q0 = c w in closed form;
+    # the stage's power makes qA = Q0 / 4, so level I passes on Q0/qA and log dec, and API 617
+    # would then read the critical speed ratio / gas density chart, which needs the gas density
+    m_total = 50.0 + 7810.0 * np.pi / 4 * 0.2 ** 2 * 0.4
+    q0 = 2000.0 * np.sqrt(2e6 / m_total)
+    power = q0 / 4 * (0.3 * 0.02 * 5000.0) / (3 * 9.55 * 1.5)
+    rig = rig_from_dict({
+        "name": "Jeffcott", "materials": {"stiff": {"E": 211e11, "G": 81.2e11, "rho": 7810.0}},
+        "shaft": [{"length": 0.4, "od": 0.2, "material": "stiff", "elements": 4}],
+        "disks": [{"name": "d", "x": 0.2, "mass": 50.0, "Ip": 0.5, "Id": 0.3}],
+        "bearings": [{"name": f"b{i}", "x": x, "kxx": 1e6, "kyy": 1e6, "cxx": 1000.0, "cyy": 1000.0}
+                     for i, x in ((1, 0.0), (2, 0.4))],
+        # above the translatory (1109 rpm) and conical (about 2900 rpm) criticals, clear of both
+        "analysis": {"operating": {"min_rpm": 4000, "max_rpm": 5000},
+                     "clearances": [{"x": 0.2, "diametral_m": 1.0}],
+                     "level1": {"stages": [{"x": 0.2, "power_w": power, "diameter_m": 0.3, "width_m": 0.02,
+                                            "density_ratio": 1.5}]}}}, source="<jeffcott>")
+    res = report(rig)
+    assert res.level1.q0_n_per_m == pytest.approx(q0, rel=1e-5)
+    assert res.level1.ratio == pytest.approx(4.0, rel=1e-5) and res.level1.passed
+    assert res.verdict == "incomplete" and not res.failed, res.failed
+    ((what, why),) = res.not_assessed
+    assert what == "level I critical speed ratio / average gas density chart [no controller]"
+    assert "Q0/qA = 4 is below 10" in why
