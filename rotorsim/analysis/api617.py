@@ -7,7 +7,8 @@ docs/report.md):
 - no separation margin is needed for AF < 2.5;
 - a critical below the minimum operating speed needs SM >= min(16, 17 (1 - 1/(AF - 1.5))) %;
 - one above the maximum continuous speed needs SM >= min(26, 10 + 17 (1 - 1/(AF - 1.5))) %;
-- Ur = 6350 W / N g mm (W the journal static load in kg, N the maximum continuous speed in rpm);
+- Ur = 6350 W / N g mm (W the journal static load in kg, N the maximum continuous speed in rpm),
+  the analysis applying 2 Ur;
 - Avl = min(25.4, 25.4 sqrt(12000 / N)) um peak-to-peak;
 - Scc = Avl / A1, bounded to 1 <= Scc <= 6.
 """
@@ -74,6 +75,14 @@ def api_unbalance_kg_m(load_kg: float, max_rpm: float) -> float:
     return 6350.0 * load_kg / max_rpm * 1e-6
 
 
+UNBALANCE_MULTIPLE = 2.0     # the analysis applies 2 Ur (API 617 8th ed. 4.8.2.7; 7th ed. 2.6.2.7)
+
+
+def analysis_unbalance_kg_m(load_kg: float, max_rpm: float) -> float:
+    """The unbalance of the unbalance response analysis: 2 Ur (docs/report.md), kg m."""
+    return UNBALANCE_MULTIPLE * api_unbalance_kg_m(load_kg, max_rpm)
+
+
 def vibration_limit_m(max_rpm: float) -> float:
     """Avl = min(25.4, 25.4 sqrt(12000 / N)) um peak-to-peak, in m."""
     return 25.4e-6 * min(1.0, float(np.sqrt(12000.0 / max_rpm)))
@@ -84,6 +93,33 @@ def scale_factor(avl_m: float, a1_m: float) -> float:
     if not a1_m > 0:
         return SCC_MAX
     return float(min(SCC_MAX, max(SCC_MIN, avl_m / a1_m)))
+
+
+def mass_outboard_kg(rig, x_bearing: float, side: int, x_start: float = 0.0) -> float:
+    """The rotor's mass outboard of a bearing at ``x_bearing`` (``side`` -1: towards the
+    shaft's start, +1: towards its end): shaft sections by their geometry and the disks
+    beyond the bearing, the overhung mass API 617 bases an overhung mode's unbalance on."""
+    out, x = 0.0, float(x_start)
+    for sec in rig.shaft:
+        a, b = x, x + sec.length
+        lo, hi = (a, min(b, x_bearing)) if side < 0 else (max(a, x_bearing), b)
+        if hi > lo:
+            out += sec.material.rho * np.pi / 4 * (sec.od ** 2 - sec.id ** 2) * (hi - lo)
+        x = b
+    return out + float(sum(d.mass for d in rig.disks if (d.x - x_bearing) * side > 0))
+
+
+def unbalance_weight_kg(rig, x_unbalance: float, total_kg: float, x_start: float = 0.0) -> tuple[float, str]:
+    """``(W, basis)`` of Ur for a mode whose largest deflection is at ``x_unbalance``: the
+    overhung mass when that is outboard of the end bearings (API 617: "for bending modes
+    where the maximum deflection occurs at the shaft ends, the overhung mass"), else the
+    sum of the journal loads, the rotor's mass."""
+    xs = [float(b.x) for b in rig.bearings]
+    if xs and x_unbalance < min(xs):
+        return mass_outboard_kg(rig, min(xs), -1, x_start), f"overhung mass outboard of x = {min(xs):g} m"
+    if xs and x_unbalance > max(xs):
+        return mass_outboard_kg(rig, max(xs), +1, x_start), f"overhung mass outboard of x = {max(xs):g} m"
+    return total_kg, "the rotor's mass (sum of the journal loads)"
 
 
 # -- statics ------------------------------------------------------------------------------------
@@ -103,8 +139,12 @@ def total_mass_kg(plant) -> float:
 
 
 def bearing_static_loads_kg(plant) -> dict:
-    """Each bearing's share of the rotor's weight (kg), gravity along -y: the static
-    deflection K q = -g M e solved on the structure at rest, then each bearing's force."""
+    """Each bearing's share of the rotor's weight (kg, signed), gravity along -y: the static
+    deflection K q = -g M e solved on the structure at rest, then each bearing's force.
+
+    Positive: the bearing holds the shaft up (carries weight); negative: it holds the shaft
+    down (an overhung rotor's far bearing, by the lever rule).  On a rotor held by its
+    bearings alone the loads sum to its weight (:func:`total_mass_kg`)."""
     from scipy.sparse.linalg import spsolve
 
     from ..plant.frequency import bearing_force_rows
@@ -115,6 +155,23 @@ def bearing_static_loads_kg(plant) -> dict:
     out = {}
     for name in plant.bearing_names:
         kb, _, _ = bearing_force_rows(plant, name, "y", 0.0)
-        # the force the bearing exerts on the shaft is -kb q; its load is the opposite
-        out[name] = float(abs(kb @ q) / GRAVITY)
+        # the force the bearing exerts on the shaft is -kb q (upward +y when it carries weight)
+        out[name] = float(-(kb @ q) / GRAVITY)
+    return out
+
+
+UNLOADED_FRACTION = 0.01    # of the rotor's weight: below it a bearing counts as unloaded
+
+
+def load_flags(loads_kg: dict, total_kg: float) -> dict:
+    """``{bearing: why}`` for each bearing an engineer should look at: one that holds the
+    shaft down (negative load) or carries under 1 % of the rotor's weight (unloaded: a
+    fluid-film bearing's coefficients, which depend on its load, are then doubtful, and a
+    rolling element bearing may skid)."""
+    out = {}
+    for name, w in loads_kg.items():
+        if w < -UNLOADED_FRACTION * total_kg:
+            out[name] = f"negatively loaded ({w:.4g} kg): it holds the shaft down"
+        elif abs(w) <= UNLOADED_FRACTION * total_kg:
+            out[name] = f"unloaded ({w:.4g} kg, under 1 % of the rotor's {total_kg:.4g} kg)"
     return out
