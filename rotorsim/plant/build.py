@@ -12,6 +12,7 @@ import numpy as np
 from ..elements import elements_from_rig
 from ..elements.bearing import Bearing
 from ..errors import InputError, Problem
+from ..fe.statics import resolve_bearing_loads
 from ..model.mesh import build_mesh
 from ..model.model import layout_dofs
 from .blocks import (ActuatorBlock, controller_transfer, loops_controller, sensor_block, split_derivative,
@@ -89,7 +90,10 @@ def build_structure(rig):
     """The rig's structure alone: mesh, elements, DOF layout, assembled matrices."""
     mesh = build_mesh(rig)
     elements = elements_from_rig(rig, mesh)
-    return assemble_structure(layout_dofs(mesh, elements), elements, rig.name, rig.source)
+    layout = layout_dofs(mesh, elements)
+    # load-dependent bearing models (fluid films) at the loads of the rotor's statics
+    elements = resolve_bearing_loads(layout, elements, source=rig.source)
+    return assemble_structure(layout, elements, rig.name, rig.source)
 
 
 def rotor_parts(rig) -> tuple:

@@ -9,10 +9,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
+# a bearing coefficient (constant or a speed table) is the bearing-model layer's own
+# type; the rig holds it as plain data
+from ..bearings.base import BEARING_COEFFICIENTS  # noqa: F401
+from ..bearings.table import ZERO, Coefficient  # noqa: F401
 
 BEAM_THEORIES = ("timoshenko", "rayleigh", "euler")
-BEARING_COEFFICIENTS = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy", "mxx", "mxy", "myx", "myy")
 DIRECTIONS = ("x", "y", "-x", "-y")
 
 
@@ -54,38 +56,6 @@ class Disk:
     Id: float
 
 
-@dataclass(frozen=True)
-class Coefficient:
-    """A bearing coefficient: constant, or tabulated over speed.
-
-    Between table points the value is interpolated linearly; outside the table it
-    is held at the end values.
-    """
-
-    value: float | tuple[float, ...]
-    speed_rpm: tuple[float, ...] | None = None
-    # the table as arrays, made once: converting a 10,000-point table on every call
-    # made checking such a rig take 19 s
-    _table: tuple = field(default=(), init=False, repr=False, compare=False)
-
-    def __post_init__(self):
-        if self.speed_rpm is not None:
-            object.__setattr__(self, "_table", (np.asarray(self.speed_rpm, float),
-                                                np.asarray(self.value, float)))
-
-    @property
-    def is_constant(self) -> bool:
-        return self.speed_rpm is None
-
-    def at(self, speed_rpm):
-        """Value at ``speed_rpm`` (scalar or array)."""
-        if self.speed_rpm is None:
-            return np.full(np.shape(speed_rpm), float(self.value)) if np.ndim(speed_rpm) else float(self.value)
-        out = np.interp(speed_rpm, *self._table)
-        return float(out) if np.ndim(out) == 0 else out
-
-
-ZERO = Coefficient(0.0)
 
 
 @dataclass(frozen=True)
@@ -101,12 +71,20 @@ class Housing:
 
 @dataclass(frozen=True)
 class Bearing:
-    """Linear support between a shaft station and ground (or its housing)."""
+    """Support between a shaft station and ground (or its housing).
+
+    ``type`` names its bearing model (:mod:`rotorsim.bearings`): ``coefficients`` (the
+    twelve ``coefficients``, constant or speed tables), ``plain_journal`` or a plug-in;
+    ``params`` are that model's validated parameters (plain data; the builder makes
+    the model).
+    """
 
     name: str
     x: float
     coefficients: dict[str, Coefficient] = field(default_factory=dict)
     housing: Housing | None = None
+    type: str = "coefficients"
+    params: dict[str, Any] = field(default_factory=dict, hash=False, compare=True)
 
     def coefficient(self, key: str) -> Coefficient:
         return self.coefficients.get(key, ZERO)
