@@ -5,7 +5,7 @@ from .registry import get_bearing_type
 from .table import TabulatedBearing
 
 
-def model_for(bearing, key_path: str = "bearings"):
+def model_for(bearing, key_path: str = "bearings", source: str = ""):
     """The :class:`~rotorsim.bearings.base.BearingModel` of a validated rig bearing.
 
     ``coefficients`` bearings (the rig's ``kxx: ...`` keys) are a
@@ -16,4 +16,6 @@ def model_for(bearing, key_path: str = "bearings"):
     if kind == "coefficients":
         return TabulatedBearing(bearing.coefficients)
     cls = get_bearing_type(kind)
+    if kind == "plain_journal":     # its refusals (a load the film cannot carry) name the rig file
+        return cls.from_params(dict(bearing.params), key_path, source)
     return cls.from_params(dict(bearing.params), key_path)

@@ -25,6 +25,7 @@ ENTRY_POINT_GROUP = "rotorsim.bearings"
 BUILTINS = {
     "coefficients": "rotorsim.bearings.table:TabulatedBearing",
     "constant": "rotorsim.bearings.table:ConstantBearing",
+    "plain_journal": "rotorsim.bearings.plain_journal:PlainJournalBearing",
 }
 #: built-in types a rig spells with their own keys rather than ``params``
 RIG_KEYED = ("coefficients", "constant", "plain_journal")
@@ -63,8 +64,8 @@ def get_bearing_type(name: str) -> type[BearingModel]:
 
     Examples
     --------
-    >>> get_bearing_type("constant").type_name
-    'constant'
+    >>> get_bearing_type("plain_journal").type_name
+    'plain_journal'
     """
     if name in BUILTINS:
         return _check_class(_load_target(BUILTINS[name]), name)

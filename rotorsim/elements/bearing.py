@@ -45,5 +45,5 @@ class Bearing:
 
 
 def from_rig(rig, mesh):
-    return [Bearing(b.name, b.x, model_for(b, f"bearings[{i}]"), b.housing is not None, f"bearings[{i}]")
+    return [Bearing(b.name, b.x, model_for(b, f"bearings[{i}]", rig.source), b.housing is not None, f"bearings[{i}]")
             for i, b in enumerate(rig.bearings)]

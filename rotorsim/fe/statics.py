@@ -125,7 +125,7 @@ def _provisional(elements, pending, stiffness) -> list:
 
     from ..bearings.table import ConstantBearing
 
-    return [replace(e, model=ConstantBearing(K=stiffness[e.name])) if e.name in pending else e
+    return [replace(e, model=ConstantBearing(K=stiffness[e.name])) if _is_bearing(e) and e.name in pending else e
             for e in elements]
 
 

@@ -15,6 +15,7 @@ from .types import (BEARING_COEFFICIENTS, Bearing, Coefficient, Disk, Housing, I
                     Material, Section, Support)
 from ..budget import MAX_SPEED_RPM
 from .validate import Checker, as_list, item, join, parse_number
+from .validate_bearing_models import bearing_type, check_plain_journal, check_plugin
 
 MATERIAL_KEYS = ("E", "G", "nu", "rho")
 MAX_ELEMENTS = 100_000        # per section: 10 times the largest benchmarked rotor
@@ -336,11 +337,20 @@ def check_bearings(ck: Checker, data: dict, length):
         entry = ck.mapping(raw, path, "a bearing {name, x, kxx, kxy, ..., cyy, housing}")
         if entry is None:
             continue
-        ck.keys(entry, path, BEARING_KEYS)
+        kind = bearing_type(ck, entry, path)
+        params = {}
+        if kind == "coefficients":
+            ck.keys(entry, path, BEARING_KEYS + ("type",))
         name = ck.text(entry, "name", path, default=defaults[i])
         ck.unique(name, seen, join(path, "name"), "bearing")
         x = ck.position(entry, "x", path, length)
-        coefs, ok = _coefficients(ck, entry, path)
+        if kind == "coefficients":
+            coefs, ok = _coefficients(ck, entry, path)
+        else:   # a bearing model: its own keys (validate_bearing_models)
+            coefs = {}
+            params = (None if kind is None else check_plain_journal(ck, entry, path) if kind == "plain_journal"
+                      else check_plugin(ck, entry, path, kind))
+            ok = params is not None
         housing = None
         if entry.get("housing") is not None:
             hpath = join(path, "housing")
@@ -362,7 +372,7 @@ def check_bearings(ck: Checker, data: dict, length):
         if name is not None:
             housed[name] = "housing" in entry
         if ok and name is not None and x is not None:
-            out.append(Bearing(name=name, x=x, coefficients=coefs, housing=housing))
+            out.append(Bearing(name=name, x=x, coefficients=coefs, housing=housing, type=kind, params=params))
     return tuple(out), housed
 
 

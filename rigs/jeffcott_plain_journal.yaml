@@ -1,0 +1,51 @@
+# A rigid rotor on two plain journal bearings: the textbook case of oil whip
+# (Friswell et al. 2010, "Dynamics of Rotating Machines", section 5.5: short-bearing
+# coefficients; the rotor here is rigid, so its whirl onset is the bearings' alone).
+# A 20 kg disk at mid-span of a 0.4 m shaft whose material is made 100 x stiffer than
+# steel and light (the shaft is a rigid link, 0.6 kg), on two identical short (Ocvirk)
+# bearings, each carrying half the weight (load: static, from the rotor's statics).
+# The test tests/test_bearings_whip.py checks the onset of instability against an
+# independent 4-DOF rigid-rotor eigenvalue computation; `model: finite` solves the
+# Reynolds equation instead (L/D = 0.3: about 10 % more stiffness than short theory).
+name: Rigid rotor on plain journal bearings
+description: 20 kg rigid rotor, two short plain journal bearings D 50 mm, L 15 mm, C 80 um, 20 mPa s
+beam: timoshenko
+
+materials:
+  rigid: {E: 2.1e13, nu: 0.3, rho: 1000.0}   # a rigid link, not a real material
+
+shaft:
+  - {length: 0.4, od: 0.05, material: rigid, elements: 4}
+
+disks:
+  - {name: disk, x: 0.2, mass: 20.0, Ip: 0.1, Id: 0.06}
+
+bearings:
+  - name: b1
+    x: 0.0
+    type: plain_journal
+    diameter: 0.05
+    length: 0.015
+    radial_clearance: 8.0e-5
+    viscosity: 0.02
+    model: short
+    load: static
+    speeds_rpm: {from: 500, to: 12000, points: 47}
+  - name: b2
+    x: 0.4
+    type: plain_journal
+    diameter: 0.05
+    length: 0.015
+    radial_clearance: 8.0e-5
+    viscosity: 0.02
+    model: short
+    load: static
+    speeds_rpm: {from: 500, to: 12000, points: 47}
+
+imbalance:
+  - {x: 0.2, amount: 1.0e-5, phase_deg: 0}
+
+analysis:
+  modes: {speed_rpm: 3000, count: 4}
+  campbell: {start_rpm: 500, stop_rpm: 12000, points: 47}
+  sweep: {start_rpm: 500, stop_rpm: 12000, points: 231}
