@@ -127,3 +127,29 @@ def test_plugin_models_by_entry_point(bearing_plugins):
         get_bearing_type("rst_wrong")
     with pytest.raises(KeyError):
         get_bearing_type("no_such_bearing")
+
+
+def test_a_plugin_model_in_a_rig(bearing_plugins):
+    from rotorsim.errors import InputError
+    import rotorsim
+
+    def rig(bearing):
+        return rig_from_dict({
+            "name": "plug-in", "materials": {"steel": {"E": 2.0e11, "nu": 0.3, "rho": 7800.0}},
+            "shaft": [{"length": 1.0, "od": 0.05, "material": "steel", "elements": 4}],
+            "bearings": [dict(bearing, name="a", x=0.0), {"name": "b", "x": 1.0, "kxx": 1e7, "kyy": 1e7}]})
+
+    plant = rotorsim.build(rig({"type": "rst_spring", "params": {"k": 2.0e6}}))
+    element = next(e for e in plant.structure.elements if getattr(e, "name", None) == "a")
+    assert element.model.type_name == "rst_spring"
+    K, _ = plant.mats.stiffness_damping_at(3000.0)
+    d = plant.structure.free_index[plant.structure.layout.node_dof_at(0.0)]
+    K0, _ = plant.mats.stiffness_damping_at(0.0)
+    # the model's stiffness enters the assembled K: 2e6 (1 + 3000/1000) at 3000 rpm
+    assert K[plant.mats.bw, d] - K0[plant.mats.bw, d] == pytest.approx(2.0e6 * 3.0, rel=1e-12)
+    with pytest.raises(InputError, match=r"bearings\[0\].params"):
+        rig({"type": "rst_spring", "params": {"kk": 1.0}})
+    with pytest.raises(InputError, match=r"bearings\[0\].type"):
+        rig({"type": "rst_exploding"})
+    with pytest.raises(InputError, match=r"bearings\[0\].type"):
+        rig({"type": "no_such_model"})
