@@ -27,6 +27,7 @@ STEP = 1e-5                    # Newton's first Jacobian: perturbation, of C
 # pressure with its cavitated nodes frozen, 1.5 % off on the default grid), small enough
 # for the differences' own error (< 1e-4)
 COEFF_STEP = 5e-3
+COEFF_PRESSURE_TOLERANCE = 1e-8   # their pressure solves: an error of 1e-8 / COEFF_STEP = 2e-6
 
 
 @dataclass
@@ -36,11 +37,11 @@ class _Solver:
     P: np.ndarray
     sweeps: int = 0
 
-    def force(self, X, Y, Vx=0.0, Vy=0.0, keep=True):
+    def force(self, X, Y, Vx=0.0, Vy=0.0, keep=True, tol=PRESSURE_TOLERANCE):
         P = self.P if keep else self.P.copy()
-        used, change = psor(P, *stencil(self.grid, X, Y, Vx, Vy), self.omega_sor, PRESSURE_TOLERANCE, MAX_SWEEPS)
+        used, change = psor(P, *stencil(self.grid, X, Y, Vx, Vy), self.omega_sor, tol, MAX_SWEEPS)
         self.sweeps += used
-        if not change < PRESSURE_TOLERANCE:
+        if not change < tol:
             raise ValueError(f"the film pressure did not converge in {MAX_SWEEPS} sweeps "
                              f"(relative change {change:.3g}; eccentricity {np.hypot(X, Y):.4g})")
         return forces(self.grid, P), P
@@ -58,11 +59,11 @@ def _start(geom, speed_rpm, load):
 
 
 def solve(geom: Geometry, speed_rpm: float, load, grid=DEFAULT_GRID, tolerance=DEFAULT_TOLERANCE,
-          previous: FilmState | None = None, _solver=None) -> FilmState:
+          previous: FilmState | None = None, _solver=None, guess=None) -> FilmState:
     """The finite bearing at ``speed_rpm`` under ``load`` (N, the force on the bearing).
 
     ``previous``: the state at a nearby speed (of a table), to start Newton from its
-    journal position with its stiffness as the first Jacobian.
+    journal position (or from ``guess``, m) with its stiffness as the first Jacobian.
     """
     load = np.asarray(load, float)
     w = float(np.hypot(*load))
@@ -74,7 +75,7 @@ def solve(geom: Geometry, speed_rpm: float, load, grid=DEFAULT_GRID, tolerance=D
     target = -load / scale
     sol = _solver if _solver is not None else _Solver(g, optimal_omega(g), np.zeros((g.m, g.n + 1)))
     if previous is not None:
-        u = previous.position / geom.clearance
+        u = (previous.position if guess is None else np.asarray(guess, float)) / geom.clearance
         J = -previous.K * geom.clearance / scale
     else:
         u = _start(geom, speed_rpm, load)
@@ -113,7 +114,15 @@ def table(geom: Geometry, speeds_rpm, loads, grid=DEFAULT_GRID, tolerance=DEFAUL
     sol = _Solver(g, optimal_omega(g), np.zeros((g.m, g.n + 1)))
     out, prev = [], None
     for s, w in zip(speeds_rpm, loads):
-        prev = solve(geom, float(s), w, grid, tolerance, previous=prev, _solver=sol)
+        guess = None
+        if len(out) >= 2 and np.array_equal(out[-1].load, out[-2].load):
+            # the journal's path over speed is smooth: extrapolate from the last two
+            a, b = out[-2], out[-1]
+            t = (float(s) - b.speed_rpm) / (b.speed_rpm - a.speed_rpm)
+            guess = b.position + t * (b.position - a.position)
+            if np.hypot(*guess) >= MAX_ECCENTRICITY * geom.clearance:
+                guess = None
+        prev = solve(geom, float(s), w, grid, tolerance, previous=prev, _solver=sol, guess=guess)
         out.append(prev)
     return out
 
@@ -125,8 +134,10 @@ def _coefficients(sol, u, scale, geom, omega):
         d = np.zeros(2)
         h = min(COEFF_STEP, 0.25 * (MAX_ECCENTRICITY - np.hypot(*u)))
         d[j] = h
-        K[:, j] = -(sol.force(*(u + d), keep=False)[0] - sol.force(*(u - d), keep=False)[0]) / (2 * h)
-        C[:, j] = -(sol.force(*u, *d, keep=False)[0] - sol.force(*u, *(-d), keep=False)[0]) / (2 * h)
+        f = [sol.force(*a, keep=False, tol=COEFF_PRESSURE_TOLERANCE)[0]
+             for a in ((*(u + d), 0.0, 0.0), (*(u - d), 0.0, 0.0), (*u, *d), (*u, *(-d)))]
+        K[:, j] = -(f[0] - f[1]) / (2 * h)
+        C[:, j] = -(f[2] - f[3]) / (2 * h)
     return K * scale / geom.clearance, C * scale / (geom.clearance * omega)
 
 
