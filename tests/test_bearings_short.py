@@ -31,7 +31,7 @@ def friswell_load(g, e, omega):
             * e * np.sqrt(16 * e ** 2 + np.pi ** 2 * (1 - e ** 2)) / (1 - e ** 2) ** 2)
 
 
-@pytest.mark.parametrize("load", [(0.0, -150.0), (0.0, -900.0), (60.0, -40.0), (0.0, -4000.0)])
+@pytest.mark.parametrize("load", [(0.0, -20.0), (0.0, -150.0), (0.0, -900.0), (60.0, -40.0), (0.0, -4000.0)])
 def test_equilibrium_and_coefficients_against_the_integrated_film(load):
     speed = 3000.0
     omega = speed * RPM
