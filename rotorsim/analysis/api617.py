@@ -103,18 +103,11 @@ def total_mass_kg(plant) -> float:
 
 
 def bearing_static_loads_kg(plant) -> dict:
-    """Each bearing's share of the rotor's weight (kg), gravity along -y: the static
-    deflection K q = -g M e solved on the structure at rest, then each bearing's force."""
-    from scipy.sparse.linalg import spsolve
+    """Each bearing's share of the rotor's weight (kg), gravity along -y: the statics of
+    :func:`rotorsim.fe.statics.static_solution` (the structure at rest), each bearing's
+    vertical load."""
+    from ..fe.statics import static_solution
 
-    from ..plant.frequency import bearing_force_rows
-
-    M = band_to_sparse(plant.mats.M, plant.mats.bw)
-    K = band_to_sparse(plant.mats.stiffness_damping_at(0.0)[0], plant.mats.bw).tocsc()
-    q = spsolve(K, -GRAVITY * (M @ _shaft_y(plant)))
-    out = {}
-    for name in plant.bearing_names:
-        kb, _, _ = bearing_force_rows(plant, name, "y", 0.0)
-        # the force the bearing exerts on the shaft is -kb q; its load is the opposite
-        out[name] = float(abs(kb @ q) / GRAVITY)
-    return out
+    st = plant.structure
+    loads = static_solution(st.layout, st.elements, 0.0, gravity=(0.0, -GRAVITY), source=plant.source).bearing_loads
+    return {name: float(abs(loads[name][1]) / GRAVITY) for name in plant.bearing_names}

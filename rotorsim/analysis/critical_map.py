@@ -74,8 +74,10 @@ class CriticalSpeedMap:
 
 def _isotropic(rig: Rig, k: float) -> Rig:
     # bearing mass stays: it belongs to the rotor's inertia, not to the varied stiffness
-    bearings = tuple(replace(b, coefficients={"kxx": Coefficient(k), "kyy": Coefficient(k),
-                                              **{key: c for key, c in b.coefficients.items() if key[0] == "m"}})
+    # (a bearing model, a plain journal bearing say, becomes the varied linear spring)
+    bearings = tuple(replace(b, type="coefficients", params={},
+                             coefficients={"kxx": Coefficient(k), "kyy": Coefficient(k),
+                                           **{key: c for key, c in b.coefficients.items() if key[0] == "m"}})
                      for b in rig.bearings)
     return replace(rig, bearings=bearings, actuators=(), sensors=(), controller=None)
 

@@ -179,7 +179,9 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
             ("actuators", ", ".join(plant.actuator_names) or "none"),
             ("controller", "none" if plant.controller is None else f"{rig.controller.type}, loop {plant.loop}")]
     rows += [(f"static load on {b}", f"{w:.4g} kg ({w * api617.GRAVITY:.4g} N)") for b, w in loads.items()]
-    kb = [abs(float(b.coefficient("kxx").at(op["max_rpm"]))) for b in rig.bearings]
+    # the bearing models' stiffness (a plain journal bearing's from its film)
+    kb = [abs(float(e.coefficient("kxx").at(op["max_rpm"]))) for e in plant.structure.elements
+          if hasattr(e, "model") and hasattr(e, "housed")]
     k_mid = float(np.exp(np.mean(np.log([k for k in kb if k > 0])))) if any(k > 0 for k in kb) else 1e8
     cmap = critical_speed_map(rig, np.logspace(np.log10(k_mid) - 3, np.log10(k_mid) + 3, 31), count=4)
     camp = campbell(plant, np.linspace(0.0, top, 41), count=8)
