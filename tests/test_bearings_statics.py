@@ -55,3 +55,17 @@ def test_three_bearing_loads_are_consistent(model):
         "bearings": [{"name": n, "x": x, "kxx": 1e12, "kyy": 1e12} for n, x in (("a", 0.0), ("b", 0.8), ("c", 1.6))]}))
     rigid_loads = static_solution(stiff.layout, stiff.elements).bearing_loads
     assert abs(loads[1, 1] - rigid_loads["b"][1]) > 0.01 * abs(rigid_loads["b"][1])
+
+
+def test_a_bearing_the_statics_leave_unloaded_is_refused():
+    """Bearings at 0 and 0.5 m of a uniform 1 m shaft: the weight acts at 0.5 m, on b alone."""
+    from rotorsim.errors import InputError
+
+    film = {"type": "plain_journal", "diameter": 0.05, "length": 0.02, "radial_clearance": 6.0e-5,
+            "viscosity": 0.03, "model": "short", "load": "static", "speeds_rpm": {"from": 1000, "to": 6000, "points": 3}}
+    rig = rig_from_dict({
+        "name": "overhung", "materials": {"steel": {"E": 2.0e11, "nu": 0.3, "rho": 7800.0}},
+        "shaft": [{"length": 1.0, "od": 0.05, "material": "steel", "elements": 4}],
+        "bearings": [dict(film, name="a", x=0.0), dict(film, name="b", x=0.5)]})
+    with pytest.raises(InputError, match=r"bearings\[0\]\.load.*unstable at every speed"):
+        build_structure(rig)

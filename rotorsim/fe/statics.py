@@ -25,6 +25,7 @@ from .assembly import assemble, restrict_to_free
 GRAVITY = 9.80665        # m/s^2, standard gravity, along -y
 MAX_ITERATIONS = 40
 LOAD_TOLERANCE = 1e-9    # relative change of the loads between two passes
+ZERO_LOAD = 1e-9         # a bearing load below this fraction of the weight is none
 
 
 @dataclass(frozen=True)
@@ -161,6 +162,14 @@ def resolve_bearing_loads(layout, elements, forces=(), gravity=(0.0, -GRAVITY), 
         probes.append(static_solution(layout, _provisional(elements, pending, stiff), 0.0, forces, gravity,
                                       source=source).bearing_loads)
     scale_w = max(max(np.abs(w).max() for w in p.values()) for p in probes) or 1.0
+    weight = np.hypot(*static_solution(layout, _provisional(elements, pending, {n: np.eye(2) * k0 for n in pending}),
+                                       0.0, forces, gravity, source=source).total_force)
+    for n, e in pending.items():   # a share of round-off is no load: refused, with why
+        if np.hypot(*probes[0][n]) <= ZERO_LOAD * max(weight, scale_w):
+            raise InputError([Problem(f"{e.key_path}.load", "static", "a bearing the rotor's statics load "
+                                      f"(its share of the weight is {np.hypot(*probes[0][n]):.3g} N: with no load "
+                                      "a plain journal bearing sits centred and is unstable at every speed, oil "
+                                      "whip); move it, or give load: {x: N, y: N}", source)])
     determinate = all(np.abs(probes[0][n] - probes[1][n]).max() <= 1e-9 * scale_w for n in pending)
     loads = {n: np.tile(probes[0][n], (speeds.size, 1)) for n in pending}
 
