@@ -30,12 +30,16 @@ LOADS = np.tile([0.0, -300.0], (40, 1))
 
 
 def _time(func, repeats):
-    out = []
+    """Wall-clock median and minimum, and the process's CPU time (what an idle machine's wall
+    clock would show: on a shared machine the wall clock also counts waiting for a core)."""
+    out, cpu = [], []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         func()
         out.append(time.perf_counter() - t)
-    return {"median_s": statistics.median(out), "min_s": min(out), "runs": repeats}
+        cpu.append(time.process_time() - c)
+    return {"median_s": statistics.median(out), "min_s": min(out), "cpu_median_s": statistics.median(cpu),
+            "runs": repeats}
 
 
 def main(argv=None):
@@ -64,7 +68,8 @@ def main(argv=None):
     with open(args.out, "w") as fh:
         json.dump(result, fh, indent=2)
     for k, v in cases.items():
-        print(f"{k:34s} median {v['median_s']:.3f} s  min {v['min_s']:.3f} s  ({v['runs']} runs)")
+        print(f"{k:34s} median {v['median_s']:.3f} s  min {v['min_s']:.3f} s  cpu {v['cpu_median_s']:.3f} s"
+              f"  ({v['runs']} runs)")
     print(f"load average {load_before[0]:.1f} -> {os.getloadavg()[0]:.1f}; wrote {args.out}")
 
 

@@ -39,4 +39,4 @@ def test_rig_keys_example_is_a_valid_rig():
     rig = rig_from_dict({"name": "doc", "materials": {"steel": {"E": 2e11, "nu": 0.3, "rho": 7800.0}},
                          "shaft": [{"length": 0.5, "od": 0.05, "material": "steel"}],
                          "bearings": [entry, dict(entry, name="b2", x=0.5)]})
-    assert rig.bearings[0].params["grid"] == (108, 12) and len(rig.bearings[0].params["speeds_rpm"]) == 40
+    assert rig.bearings[0].params["grid"] == (180, 10) and len(rig.bearings[0].params["speeds_rpm"]) == 40

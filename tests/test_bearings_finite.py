@@ -26,7 +26,7 @@ def test_psor_equals_the_active_set_solve(X, Y, Vx, Vy):
     assert np.all(P >= 0.0) and (P == 0.0).any()        # cavitated somewhere
 
 
-def _sommerfeld_and_attitude(ld, eps, grid=(72, 12)):
+def _sommerfeld_and_attitude(ld, eps, grid=finite.DEFAULT_GRID):
     """S = (mu N / P)(R / C)^2 and the attitude angle at eccentricity ratio ``eps``."""
     g = Grid(grid[0], grid[1], ld)
     F = forces(g, _pressure(g, eps, 0.0))
@@ -99,14 +99,18 @@ def test_finite_tends_to_the_long_bearing_at_large_length():
     assert f[1] == pytest.approx(6 * np.pi * e / ((2 + e ** 2) * np.sqrt(1 - e ** 2)), rel=3e-3)
 
 
-def test_default_grid_is_within_half_a_percent():
-    geom = Geometry(diameter=0.05, length=0.025, clearance=5.0e-5, viscosity=0.02)
-    for w in (100.0, 1500.0):           # eccentricity about 0.3 and 0.8 at 3000 rpm
-        fine = finite.solve(geom, 3000.0, (0.0, -w), grid=(288, 48))
-        default = finite.solve(geom, 3000.0, (0.0, -w))
-        assert default.eccentricity_ratio == pytest.approx(fine.eccentricity_ratio, rel=0.005)
-        for a, b in ((default.K, fine.K), (default.C, fine.C)):
-            assert np.abs(a - b).max() <= 0.005 * np.abs(b).max()
+@pytest.mark.parametrize("geom, speed, w", [
+    (Geometry(0.05, 0.025, 5.0e-5, 0.02), 3000.0, 100.0),     # L/D 0.5, e 0.14
+    (Geometry(0.05, 0.025, 5.0e-5, 0.02), 3000.0, 1500.0),    # L/D 0.5, e 0.68
+    (Geometry(0.05, 0.015, 8.0e-5, 0.02), 500.0, 101.9),      # L/D 0.3, e 0.85 (the shipped rig)
+    (Geometry(0.05, 0.05, 5.0e-5, 0.02), 3000.0, 3000.0),     # L/D 1, e 0.46
+])
+def test_default_grid_is_within_half_a_percent(geom, speed, w):
+    fine = finite.solve(geom, speed, (0.0, -w), grid=(432, 48))
+    default = finite.solve(geom, speed, (0.0, -w))
+    assert default.eccentricity_ratio == pytest.approx(fine.eccentricity_ratio, rel=0.005)
+    for a, b in ((default.K, fine.K), (default.C, fine.C)):
+        assert np.abs(a - b).max() <= 0.005 * np.abs(b).max()
 
 
 def test_too_heavy_a_load_is_refused():

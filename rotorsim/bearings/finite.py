@@ -15,7 +15,7 @@ from . import short
 from .film import RPM, FilmState, Geometry
 from .reynolds import Grid, forces, optimal_omega, psor, stencil
 
-DEFAULT_GRID = (108, 12)       # nodes round the film, intervals mid-plane -> edge
+DEFAULT_GRID = (180, 10)       # nodes round the film, intervals mid-plane -> edge
 DEFAULT_TOLERANCE = 1e-8       # equilibrium: |film force + load| / |load|
 PRESSURE_TOLERANCE = 1e-10     # pressure solves: relative change of a sweep
 MAX_SWEEPS = 200_000
@@ -27,7 +27,7 @@ STEP = 1e-5                    # Newton's first Jacobian: perturbation, of C
 # pressure with its cavitated nodes frozen, 1.5 % off on the default grid), small enough
 # for the differences' own error (< 1e-4)
 COEFF_STEP = 5e-3
-COEFF_PRESSURE_TOLERANCE = 1e-8   # their pressure solves: an error of 1e-8 / COEFF_STEP = 2e-6
+COEFF_PRESSURE_TOLERANCE = 1e-7   # their pressure solves: an error of 1e-7 / COEFF_STEP = 2e-5
 
 
 @dataclass
@@ -36,9 +36,10 @@ class _Solver:
     omega_sor: float
     P: np.ndarray
     sweeps: int = 0
+    start: np.ndarray | None = None     # where a kept-apart solve starts (else P)
 
     def force(self, X, Y, Vx=0.0, Vy=0.0, keep=True, tol=PRESSURE_TOLERANCE):
-        P = self.P if keep else self.P.copy()
+        P = self.P if keep else (self.P if self.start is None else self.start).copy()
         used, change = psor(P, *stencil(self.grid, X, Y, Vx, Vy), self.omega_sor, tol, MAX_SWEEPS)
         self.sweeps += used
         if not change < tol:
@@ -134,8 +135,14 @@ def _coefficients(sol, u, scale, geom, omega):
         d = np.zeros(2)
         h = min(COEFF_STEP, 0.25 * (MAX_ECCENTRICITY - np.hypot(*u)))
         d[j] = h
-        f = [sol.force(*a, keep=False, tol=COEFF_PRESSURE_TOLERANCE)[0]
-             for a in ((*(u + d), 0.0, 0.0), (*(u - d), 0.0, 0.0), (*u, *d), (*u, *(-d)))]
+        f = []
+        for plus, minus in (((*(u + d), 0.0, 0.0), (*(u - d), 0.0, 0.0)), ((*u, *d), (*u, *(-d)))):
+            fp, Pp = sol.force(*plus, keep=False, tol=COEFF_PRESSURE_TOLERANCE)
+            # the minus side starts from the plus side reflected about the equilibrium
+            # (its error then O(h^2), not O(h): a third fewer sweeps)
+            sol.start = np.maximum(2.0 * sol.P - Pp, 0.0)
+            f += [fp, sol.force(*minus, keep=False, tol=COEFF_PRESSURE_TOLERANCE)[0]]
+            sol.start = None
         K[:, j] = -(f[0] - f[1]) / (2 * h)
         C[:, j] = -(f[2] - f[3]) / (2 * h)
     return K * scale / geom.clearance, C * scale / (geom.clearance * omega)
