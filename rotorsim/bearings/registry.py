@@ -27,8 +27,6 @@ BUILTINS = {
     "constant": "rotorsim.bearings.table:ConstantBearing",
     "plain_journal": "rotorsim.bearings.plain_journal:PlainJournalBearing",
 }
-#: built-in types a rig spells with their own keys rather than ``params``
-RIG_KEYED = ("coefficients", "constant", "plain_journal")
 
 
 class BearingLoadError(KeyError):

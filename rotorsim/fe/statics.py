@@ -14,11 +14,12 @@ load: the statics and the bearings' operating points iterated to consistency.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from ..bearings.table import ConstantBearing
 from ..errors import InputError, Problem
 from .assembly import assemble, restrict_to_free
 
@@ -122,10 +123,6 @@ def static_solution(layout, elements, speed_rpm: float = 0.0, forces=(), gravity
 
 def _provisional(elements, pending, stiffness) -> list:
     """``elements`` with each load-dependent bearing a linear spring ``stiffness[name]``."""
-    from dataclasses import replace
-
-    from ..bearings.table import ConstantBearing
-
     return [replace(e, model=ConstantBearing(K=stiffness[e.name])) if _is_bearing(e) and e.name in pending else e
             for e in elements]
 
