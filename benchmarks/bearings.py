@@ -42,10 +42,29 @@ def _time(func, repeats):
             "runs": repeats}
 
 
+def _ross(n_speeds: int) -> dict:
+    import subprocess
+    import sys
+    import tempfile
+
+    from .peer import ensure_venv
+
+    py = ensure_venv()
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "ross.json")
+        subprocess.run([py, os.path.join(HERE, "ross_bearing_worker.py"), "--speeds", str(n_speeds), "--out", out],
+                       check=True, stdout=subprocess.DEVNULL, stderr=sys.stderr)
+        with open(out) as fh:
+            return json.load(fh)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--out", default=os.path.join(HERE, "results", "bearings.json"))
+    ap.add_argument("--peer", choices=["ross"], default=None,
+                    help="also ROSS 2.3's PlainJournal on the same geometry and speeds (its own venv)")
+    ap.add_argument("--peer-speeds", type=int, default=40, help="speeds ROSS is run at (its cost is per speed)")
     args = ap.parse_args(argv)
     finite.solve(GEOM, 3000.0, (0.0, -300.0))        # compile or load the kernel
     load_before = os.getloadavg()
@@ -64,12 +83,18 @@ def main(argv=None):
               "newton_iterations": [s.iterations for s in tab],
               "eccentricity_ratio_first_last": [tab[0].eccentricity_ratio, tab[-1].eccentricity_ratio],
               "date": time.strftime("%Y-%m-%d %H:%M:%S")}
+    if args.peer == "ross":
+        result["ross"] = _ross(args.peer_speeds)
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(args.out, "w") as fh:
         json.dump(result, fh, indent=2)
     for k, v in cases.items():
         print(f"{k:34s} median {v['median_s']:.3f} s  min {v['min_s']:.3f} s  cpu {v['cpu_median_s']:.3f} s"
               f"  ({v['runs']} runs)")
+    if "ross" in result:
+        r = result["ross"]
+        print(f"ROSS PlainJournal, {len(r['speeds_rpm'])} speeds: wall {r['wall_s']:.1f} s, cpu {r['cpu_s']:.1f} s "
+              f"({r['cpu_s'] / len(r['speeds_rpm']):.2f} s a speed)")
     print(f"load average {load_before[0]:.1f} -> {os.getloadavg()[0]:.1f}; wrote {args.out}")
 
 
