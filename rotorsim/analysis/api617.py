@@ -139,25 +139,21 @@ def total_mass_kg(plant) -> float:
 
 
 def bearing_static_loads_kg(plant) -> dict:
-    """Each bearing's share of the rotor's weight (kg, signed), gravity along -y: the static
-    deflection K q = -g M e solved on the structure at rest, then each bearing's force.
+    """Each bearing's share of the rotor's weight (kg, signed), gravity along -y: the statics of
+    :func:`rotorsim.fe.statics.static_solution` (the structure at rest), each bearing's vertical
+    load.
 
     Positive: the bearing holds the shaft up (carries weight); negative: it holds the shaft
     down (an overhung rotor's far bearing, by the lever rule).  On a rotor held by its
     bearings alone the loads sum to its weight (:func:`total_mass_kg`)."""
-    from scipy.sparse.linalg import spsolve
+    from ..fe.statics import static_solution
 
-    from ..plant.frequency import bearing_force_rows
-
-    M = band_to_sparse(plant.mats.M, plant.mats.bw)
-    K = band_to_sparse(plant.mats.stiffness_damping_at(0.0)[0], plant.mats.bw).tocsc()
-    q = spsolve(K, -GRAVITY * (M @ _shaft_y(plant)))
-    out = {}
-    for name in plant.bearing_names:
-        kb, _, _ = bearing_force_rows(plant, name, "y", 0.0)
-        # the force the bearing exerts on the shaft is -kb q (upward +y when it carries weight)
-        out[name] = float(-(kb @ q) / GRAVITY)
-    return out
+    if not plant.bearing_names:     # levitated (magnetic bearings) or on ideal supports only
+        return {}
+    st = plant.structure
+    loads = static_solution(st.layout, st.elements, 0.0, gravity=(0.0, -GRAVITY), source=plant.source).bearing_loads
+    # bearing_loads: the force the journal puts on the bearing (down, -y, when it carries weight)
+    return {name: float(-loads[name][1] / GRAVITY) for name in plant.bearing_names}
 
 
 UNLOADED_FRACTION = 0.01    # of the rotor's weight: below it a bearing counts as unloaded
