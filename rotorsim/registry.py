@@ -60,6 +60,8 @@ ANALYSES = (
     Analysis("closed_loop_campbell", _A + "closed_loop_campbell:closed_loop_campbell",
              _A + "closed_loop_campbell:ClosedLoopCampbellResult", "closed-loop-campbell"),
     Analysis("reduce_rotor", _A + "reduction:reduce_rotor", _A + "reduction:ReducedRotor"),
+    Analysis("bearing_table", _A + "bearing_table:bearing_table", _A + "bearing_table:BearingTableResult",
+             "bearing"),
 )
 NAMES = tuple(a.name for a in ANALYSES)
 #: subcommands that run no analysis of the registry (files, plug-ins, the paper, studies)
