@@ -4,7 +4,7 @@ Before: `--points 1000000000` on sweep, campbell, critical-map and stability end
 MemoryError (exit 1), a 10,000,000-point sweep ran until killed, `--duration-s 1e9`
 asked for TiB and `--to-rpm 1e300` printed a 200-digit speed.
 """
-import time
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -92,10 +92,16 @@ def test_environment_raises_and_bad_environment_is_refused(monkeypatch):
     ["critical-map", FRISWELL, "--points", "1000000000"],
     ["runup", NASA, "--from-rpm", "0", "--to-rpm", "5000", "--duration-s", "1e9"],
 ])
-def test_huge_work_is_refused_quickly_with_the_estimate(command, capsys):
-    t0 = time.perf_counter()
-    assert main(command) == 2
-    assert time.perf_counter() - t0 < 30      # nothing of the size was allocated
+def test_huge_work_is_refused_before_it_starts_with_the_estimate(command, capsys):
+    """Refused before anything of the size is allocated: the peak traced allocation (numpy
+    reports its buffers to tracemalloc) stays far below the work's gigabytes."""
+    tracemalloc.start()
+    try:
+        assert main(command) == 2
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 200e6, peak
     err = capsys.readouterr().err
     assert "needs" in err and "budget" in err and "internal error" not in err
     assert "--points" in err or "--duration-s" in err

@@ -8,7 +8,8 @@ exited 1.  The plug-ins are installed into a throwaway folder (a dist-info entry
 point on sys.path for this test only), never into the environment.
 """
 import importlib
-import time
+import sys
+import threading
 
 import pytest
 
@@ -23,7 +24,8 @@ from avc_helpers import avc_rig_dict
 PLUGINS = {
     "exits_on_import": "import sys\nsys.exit(3)\n",
     "base_exception_on_import": "class Boom(BaseException):\n    pass\nraise Boom('not an Exception')\n",
-    "hangs_on_import": "import time\ntime.sleep(30)\n",
+    # blocks until the fixture's teardown opens the gate: a hang the test can end
+    "hangs_on_import": "import rst_h_gate\nrst_h_gate.OPEN.wait()\n",
 }
 GOOD = '''
 import numpy as np
@@ -83,10 +85,19 @@ def plugins(tmp_path, monkeypatch):
     for name, body in PLUGINS.items():
         (tmp_path / f"rst_h_{name}.py").write_text(body)
     (tmp_path / "rst_h_good.py").write_text(GOOD)
+    (tmp_path / "rst_h_gate.py").write_text("import threading\nOPEN = threading.Event()\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     monkeypatch.setattr(registry, "IMPORT_TIMEOUT_S", 0.5)
     importlib.invalidate_caches()
-    return tmp_path
+    yield tmp_path
+    gate = sys.modules.get("rst_h_gate")
+    if gate is not None:          # let the hung import finish, then forget every test module
+        gate.OPEN.set()
+        for thread in threading.enumerate():
+            if thread.name.startswith("rotorsim-plugin-import-"):
+                thread.join()
+    for name in [m for m in sys.modules if m.startswith("rst_h_")]:
+        del sys.modules[name]
 
 
 def _rig(tmp_path, kind):
@@ -99,9 +110,7 @@ def _rig(tmp_path, kind):
 
 
 def test_listing_reports_each_broken_plugin_and_ends(plugins, capsys):
-    t0 = time.perf_counter()
-    assert main(["actuators"]) == 0
-    assert time.perf_counter() - t0 < 10
+    assert main(["actuators"]) == 0         # it ends although one import never does
     lines = {ln.split()[0]: ln for ln in capsys.readouterr().out.splitlines()}
     assert "BROKEN" in lines["exits_on_import"] and "SystemExit: 3" in lines["exits_on_import"]
     assert "Boom: not an Exception" in lines["base_exception_on_import"]
@@ -113,9 +122,7 @@ def test_misspelt_type_is_refused_without_importing_plugins(plugins, monkeypatch
     loaded = []
     real = registry._bounded_load
     monkeypatch.setattr(registry, "_bounded_load", lambda ep: loaded.append(ep.name) or real(ep))
-    t0 = time.perf_counter()
     assert main(["check", _rig(plugins, "pusherr")]) == 2
-    assert time.perf_counter() - t0 < 10
     err = capsys.readouterr().err
     assert "actuators[0].type: found 'pusherr'" in err
     assert "hangs_on_import" in err and "exits_on_import" in err      # listed by name

@@ -198,24 +198,39 @@ def _text_mutations(rng, text):
     return "".join(lines)
 
 
-def test_hostile_text_is_refused_quickly_with_a_place(tmp_path):
-    import time
+def test_hostile_text_is_refused_with_a_place_and_bounded_work(tmp_path):
+    """Bounded work, measured by what it allocates, not by a clock: the billion laughs, a
+    recursive alias and deep nesting are loaded under tracemalloc, whose peak would show an
+    expansion that slipped past the loader's MAX_EXPANDED_NODES or MAX_DEPTH (the first of
+    each kind only: tracing every load makes the test five times slower)."""
+    import tracemalloc
 
     from rotorsim.rig import load_rig
 
     rng = random.Random(7)
     bases = [open(f"rigs/{n}.yaml").read() for n in ("friswell_5_9_1", "nasa_lewis_avc")]
+    traced = set()
     for i in range(60):
         path = tmp_path / f"t{i}.yaml"
-        path.write_text(_text_mutations(rng, rng.choice(bases)), encoding="utf-8",
-                        errors="surrogatepass")
-        t0 = time.perf_counter()
+        text = _text_mutations(rng, rng.choice(bases))
+        path.write_text(text, encoding="utf-8", errors="surrogatepass")
+        kind = next((m for m in ("*l8", "*loop", "[" * 70) if m in text), None)
+        trace = kind is not None and kind not in traced     # one of each kind
+        traced.add(kind)
+        if trace:
+            tracemalloc.start()
         try:
             load_rig(path)
         except InputError as err:
             assert all(p.source == str(path) for p in err.problems)
             assert sum(len(p.message()) for p in err.problems) < 20000
-        assert time.perf_counter() - t0 < 5
+        finally:
+            if trace:
+                peak = tracemalloc.get_traced_memory()[1]
+                tracemalloc.stop()
+        if trace:
+            assert peak < 20e6, (i, peak)
+    assert {"*l8", "*loop", "[" * 70} <= traced
 
 
 def test_loader_limits_name_line_and_column(tmp_path):

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import copy
 import importlib
-import time
+import re
 from pathlib import Path
 
 import numpy as np
@@ -120,18 +120,37 @@ def test_an_ill_conditioned_controller_keeps_the_dense_kernel():
     assert runup_split._real_modal(np.asarray(plant.controller.A, float)) is None
 
 
-def test_budget_counts_the_split_controller(plant40):
-    """The estimate follows the split (a plant of n_p states, not N), and the measured time
-    is within a loose factor of it (the suite is not a benchmark: 0.2..5)."""
+def test_budget_counts_the_split_controller(plant40, monkeypatch):
+    """The estimate follows the split (a plant of n_p states, not N) and counts the work the
+    run-up does: its step count and the state sizes (closed loop N, split-off plant n_p) are
+    the ones the run-up used (a count of operations, not this machine's speed: the timing
+    is benchmarks/avc.py's)."""
     e2, e300 = (budget.runup_estimate(budget.ModelSize(nodes=24, dofs=90, half_band=10, control_states=34 + n,
                                                          actuators=4, sensors=4, imbalances=1,
                                                          controller_states=n), 0, 12000, 2.0)
                 for n in (2, 300))
     assert "controller's 300 split off" in e300.work and e300.seconds < 20 * e2.seconds
-    rotorsim.runup(plant40, 0.0, 1200.0, 0.05)          # numba compiled / loaded
-    t0 = time.perf_counter()
-    rotorsim.runup(plant40, 0.0, 12000.0, 0.5)
-    measured = time.perf_counter() - t0
-    est = budget.runup_estimate(plant40, 0.0, 12000.0, 0.5).seconds
-    assert 0.2 < measured / est < 5.0, (measured, est)
+    seen = {}
+    make = runup_module.ControllerSplit.make
+
+    def spy(plant, cl):
+        cut = make(plant, cl)
+        seen.update(N=cl.A.shape[0], n_p=None if cut is None else cut.n_p)
+        return cut
+
+    monkeypatch.setattr(runup_module.ControllerSplit, "make", staticmethod(spy))
+    res = rotorsim.runup(plant40, 0.0, 12000.0, 0.5)
+    est = budget.runup_estimate(plant40, 0.0, 12000.0, 0.5)
+    assert res.n_steps == round(budget.runup_steps(0.0, 12000.0, 0.5))
+    steps, order = re.search(r"of (\S+) steps x (\d+) states", est.work).groups()
+    assert float(steps) == pytest.approx(res.n_steps, rel=1e-3)
+    # the estimate's order is an upper bound: the basis holds n_modes modes plus one static
+    # deflection per actuator and imbalance, and the reduction drops the statics the modes
+    # already span (here all of them: reduced_size 20)
+    size = budget.model_size(plant40)
+    statics = 2 * (size.actuators + size.imbalances)
+    assert seen["N"] == 2 * res.reduced_size + size.control_states
+    assert seen["N"] <= int(order) <= seen["N"] + statics
+    n_c = plant40.controller.n_states
+    assert seen["n_p"] == seen["N"] - n_c and f"controller's {n_c} split off" in est.work
     assert budget.SPLIT_MIN_STATES == runup_split.MIN_STATES
