@@ -24,14 +24,16 @@ _ANALYSES = ("build", "campbell", "closed_loop_campbell", "critical_speed_map", 
 __all__ = ["load_rig", "shipped_rig", "shipped_rigs", "InputError", "Problem", "study", "load_study", "tune", *_ANALYSES]
 
 
-def load_rig(path, overrides=None):
+def load_rig(path, overrides=None, allow_implausible=False):
     """Load and validate a rig file; raises :class:`InputError` when it is refused.
 
     ``overrides`` (key path -> value, e.g. ``{"controller.kp": 8.0, "bearings[1].kxx": 2e7}``)
     are set on the file's values before they are checked (:mod:`rotorsim.rig.overrides`).
+    ``allow_implausible=True`` accepts magnitudes outside their quantity's plausible range
+    (a shaft in mm, E in GPa: :mod:`rotorsim.rig.plausible`) with a warning each.
     """
     from .rig import load_rig as _load
-    return _load(path, overrides=overrides)
+    return _load(path, overrides=overrides, allow_implausible=allow_implausible)
 
 
 def __getattr__(name):

@@ -1,5 +1,6 @@
 """``rotorsim check`` (issue 11 item 8): total mass, shaft length and static bearing loads
-by hand, and warnings (never refusals) on values that usually mean wrong units."""
+by hand, and warnings on values that usually mean wrong units (refused when implausible:
+rotorsim/rig/plausible.py)."""
 import json
 
 import numpy as np
@@ -32,10 +33,14 @@ def test_check_prints_mass_length_and_static_loads(capsys):
     assert "total mass 107.1 kg" in out and "shaft length 1.5 m" in out and "b2 556.2 N" in out
 
 
-def test_check_warns_on_a_rig_in_mm_and_accepts_it(tmp_path, capsys):
+def test_check_warns_on_a_rig_in_mm_when_implausible_values_are_allowed(tmp_path, capsys):
+    """Refused by default since issue 23 item 7 (tests/test_rig_plausible.py); accepted on
+    request, with these warnings still said."""
     path = tmp_path / "mm.yaml"
     path.write_text(yaml.safe_dump(MM_RIG))
-    assert main(["check", str(path)]) == 0
+    assert main(["check", str(path)]) == 2
+    capsys.readouterr()
+    assert main(["check", str(path), "--allow-implausible"]) == 0
     err = capsys.readouterr().err
     for fragment in ("shaft: 1500 m long", "materials.steel.E: 211000 Pa", "materials.steel.rho: 7.81e-06",
                      "disks[0] (d1): 1e-09 kg, lighter than the shaft under it"):
@@ -43,6 +48,6 @@ def test_check_warns_on_a_rig_in_mm_and_accepts_it(tmp_path, capsys):
     data = dict(MM_RIG, shaft=[{"length": 0.04, "od": 0.05, "material": "steel"}],
                 bearings=[{"name": "b1", "x": 0, "kxx": 1e3}], disks=[])
     path.write_text(yaml.safe_dump(data))
-    assert main(["check", str(path), "--json"]) == 0
+    assert main(["check", str(path), "--json", "--allow-implausible"]) == 0
     assert any(w.startswith("shaft[0].od: 0.05 m, more than the shaft's length 0.04 m")
                for w in json.loads(capsys.readouterr().out)["unit_warnings"])

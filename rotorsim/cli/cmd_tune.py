@@ -47,7 +47,7 @@ def add_parser(sub) -> None:
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="a running Dask scheduler, tcp://HOST:PORT (needs rotorsim[dask])")
     p.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
-    add_set_option(p)
+    add_set_option(p, implausible=False)   # a tune's rig is loaded by the study, which has no such option
     add_budget_options(p)
     p.set_defaults(func=run)
 

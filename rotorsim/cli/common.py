@@ -137,12 +137,20 @@ def _set_item(text: str):
     return key, parsed
 
 
-def add_set_option(parser: argparse.ArgumentParser) -> None:
-    """``--set KEY.PATH=VALUE`` (repeatable): change a rig value for this run; see :func:`load_cli_rig`."""
+def add_set_option(parser: argparse.ArgumentParser, implausible: bool = True) -> None:
+    """``--set KEY.PATH=VALUE`` (repeatable): change a rig value for this run; see :func:`load_cli_rig`.
+
+    With ``implausible`` (every command that loads its rig through :func:`load_cli_rig`),
+    ``--allow-implausible`` too."""
     parser.add_argument("--set", type=_set_item, action="append", default=[], metavar="KEY.PATH=VALUE",
                         dest="set_values",
                         help="set a rig value by its key path before the rig is checked, e.g. "
                              "--set controller.kp=8 --set bearings[1].kxx=2.0e7; repeatable")
+    if implausible:
+        parser.add_argument("--allow-implausible", action="store_true",
+                            help="accept magnitudes outside their quantity's plausible range (a shaft "
+                                 "in mm, E in GPa; docs/rig-format.md) with a warning, instead of "
+                                 "refusing the rig")
 
 
 def set_overrides(args) -> dict:
@@ -160,7 +168,8 @@ def set_overrides(args) -> dict:
 def load_cli_rig(args, path=None):
     """The command's rig (``args.rig``, or ``path``) with its ``--set`` overrides applied and checked."""
     from ..rig import load_rig
-    return load_rig(args.rig if path is None else path, overrides=set_overrides(args))
+    return load_rig(args.rig if path is None else path, overrides=set_overrides(args),
+                    allow_implausible=getattr(args, "allow_implausible", False))
 
 
 def emit_result(result, args, stem: str) -> int:

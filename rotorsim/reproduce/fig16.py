@@ -184,7 +184,8 @@ def compute(args, progress=None) -> Fig16:
         # resolved here, not as the argparse default, so that building the command line
         # never depends on the install; stored so that refusals name the file
         args.rig = str(rotorsim.shipped_rig(DEFAULT_RIG))
-    rig = rotorsim.load_rig(args.rig, overrides=getattr(args, "overrides", None))
+    rig = rotorsim.load_rig(args.rig, overrides=getattr(args, "overrides", None),
+                            allow_implausible=getattr(args, "allow_implausible", False))
     if args.station is not None and args.station not in [s.name for s in rig.sensors]:
         from rotorsim.errors import InputError, Problem
         raise InputError([Problem("--station", args.station, "the name of one of the rig's sensors",

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import re
+import warnings
 from pathlib import Path
 
 import yaml
@@ -17,6 +18,7 @@ import yaml
 from ..budget import analysis_block_problems
 from ..errors import MISSING, UNSHOWABLE, InputError, Problem
 from .overrides import apply_overrides, check_overrides, overridden_source
+from .plausible import accepted_warning, implausible_problems, unsupported_problem
 from .types import BEAM_THEORIES, Rig
 from .validate import Checker, item, join
 from .validate_blocks import check_actuators, check_analysis, check_sensors
@@ -215,7 +217,8 @@ def read_rig_data(path: str | os.PathLike):
     return data, problems
 
 
-def load_rig(path: str | os.PathLike, overrides: dict | None = None) -> Rig:
+def load_rig(path: str | os.PathLike, overrides: dict | None = None,
+             allow_implausible: bool = False) -> Rig:
     """Load and check a rig file, optionally with values set by key path.
 
     Parameters
@@ -228,6 +231,9 @@ def load_rig(path: str | os.PathLike, overrides: dict | None = None) -> Rig:
         validated like the file's, and a problem with one names its key path.
         Values are Python values (a numeric string such as ``"1e6"`` is read by the
         number grammar, as in the file).  See :mod:`rotorsim.rig.overrides`.
+    allow_implausible : bool, optional
+        Accept magnitudes outside their quantity's plausible range (a shaft in mm, E in
+        GPa: :mod:`rotorsim.rig.plausible`) with a warning each, instead of refusing them.
 
     Returns
     -------
@@ -241,23 +247,25 @@ def load_rig(path: str | os.PathLike, overrides: dict | None = None) -> Rig:
         the key path, the value found and what was expected.
     """
     data, problems = read_rig_data(path)
-    return _build_overridden(data, str(path), problems, overrides)
+    return _build_overridden(data, str(path), problems, overrides, allow_implausible=allow_implausible)
 
 
-def _build_overridden(data, source: str, problems: list[Problem], overrides, label: str = "set by") -> Rig:
+def _build_overridden(data, source: str, problems: list[Problem], overrides, label: str = "set by",
+                      allow_implausible: bool = False) -> Rig:
     """Apply ``overrides`` to the parsed mapping, then check it as a rig."""
     overrides = check_overrides(overrides)
     if not overrides:
-        return _build(data, source, problems)
+        return _build(data, source, problems, allow_implausible)
     data, bad = apply_overrides(data, overrides, source)
     try:
-        rig = _build(data, source, problems + bad)
+        rig = _build(data, source, problems + bad, allow_implausible)
     except InputError as err:
         raise InputError(overridden_source(err.problems, overrides, label)) from None
     return rig
 
 
-def rig_from_dict(data: dict, source: str = "<dict>", overrides: dict | None = None) -> Rig:
+def rig_from_dict(data: dict, source: str = "<dict>", overrides: dict | None = None,
+                  allow_implausible: bool = False) -> Rig:
     """Check a rig given as a mapping (what a rig file's YAML parses to).
 
     Parameters
@@ -269,6 +277,8 @@ def rig_from_dict(data: dict, source: str = "<dict>", overrides: dict | None = N
         Named in every problem.
     overrides : dict, optional
         Key path -> value, as for :func:`load_rig` (``data`` is not changed).
+    allow_implausible : bool, optional
+        As for :func:`load_rig`.
 
     Returns
     -------
@@ -279,7 +289,7 @@ def rig_from_dict(data: dict, source: str = "<dict>", overrides: dict | None = N
     InputError
         With every problem found.
     """
-    return _build_overridden(data, source, [], overrides)
+    return _build_overridden(data, source, [], overrides, allow_implausible=allow_implausible)
 
 
 def _summary(value) -> object:
@@ -288,7 +298,7 @@ def _summary(value) -> object:
     return value
 
 
-def _build(data, source: str, problems: list[Problem]) -> Rig:
+def _build(data, source: str, problems: list[Problem], allow_implausible: bool = False) -> Rig:
     ck = Checker(source)
     ck.problems.extend(problems)
     if not isinstance(data, dict):
@@ -317,6 +327,9 @@ def _build(data, source: str, problems: list[Problem]) -> Rig:
     actuators, actuator_names = check_actuators(ck, data, length, housed)
     controller = check_controller(ck, data, sensor_names, actuator_names)
     analysis = check_analysis(ck, data)
+    held = unsupported_problem(data, source)
+    if held is not None:
+        ck.problems.append(held)
 
     if ck.problems:
         raise InputError(ck.problems)
@@ -327,4 +340,9 @@ def _build(data, source: str, problems: list[Problem]) -> Rig:
     over = analysis_block_problems(rig)
     if over:
         raise InputError(over)
+    implausible = implausible_problems(rig, data)
+    if implausible and not allow_implausible:
+        raise InputError(implausible)
+    for p in implausible:
+        warnings.warn(accepted_warning(p), UserWarning, stacklevel=4)
     return rig
