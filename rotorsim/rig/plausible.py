@@ -23,7 +23,7 @@ from .validate import as_list
 
 ALLOW_HINT = "--allow-implausible (API: allow_implausible=True) accepts it with a warning"
 
-#: (low, high, unit) per quantity; the sources of each end are in docs/rig-format.md
+#: (low, high) per quantity, in SI; docs/rig-format.md tabulates them with what each end stands for
 SHAFT_LENGTH_M = (1e-3, 50.0)      # a 1 mm micro-rotor .. a 50 m turbine-generator train
 SHAFT_OD_M = (1e-4, 5.0)           # a 0.1 mm wire .. a 5 m hydro-generator shaft
 DISK_OD_M = (1e-3, 25.0)           # .. a hydro-generator rotor rim (about 20 m)
