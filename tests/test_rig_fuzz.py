@@ -198,14 +198,18 @@ def _text_mutations(rng, text):
     return "".join(lines)
 
 
-def test_hostile_text_is_refused_with_a_place_and_bounded_work(tmp_path):
+def test_hostile_text_is_refused_with_a_place_and_bounded_work(tmp_path, monkeypatch):
     """Bounded work, measured by what it allocates, not by a clock: the billion laughs, a
     recursive alias and deep nesting are loaded under tracemalloc, whose peak would show an
     expansion that slipped past the loader's MAX_EXPANDED_NODES or MAX_DEPTH (the first of
-    each kind only: tracing every load makes the test five times slower)."""
+    each kind only: tracing every load makes the test five times slower). The expansion
+    limit is lowered to 10,000 values here (the rigs have a few hundred) so that reaching
+    it costs little; test_loader_limits_name_line_and_column checks the real one."""
     import tracemalloc
 
-    from rotorsim.rig import load_rig
+    from rotorsim.rig import load_rig, loader
+
+    monkeypatch.setattr(loader, "MAX_EXPANDED_NODES", 10_000)
 
     rng = random.Random(7)
     bases = [open(f"rigs/{n}.yaml").read() for n in ("friswell_5_9_1", "nasa_lewis_avc")]
@@ -229,7 +233,7 @@ def test_hostile_text_is_refused_with_a_place_and_bounded_work(tmp_path):
                 peak = tracemalloc.get_traced_memory()[1]
                 tracemalloc.stop()
         if trace:
-            assert peak < 20e6, (i, peak)
+            assert peak < 5e6, (i, peak)
     assert {"*l8", "*loop", "[" * 70} <= traced
 
 

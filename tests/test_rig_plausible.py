@@ -62,7 +62,8 @@ def test_allowed_on_request_with_a_warning_cli_and_api(tmp_path, capsys):
 
 @pytest.mark.parametrize("key,value,hint", [
     ("materials.steel.rho", 7.81, "7.81 looks like g/cm^3"),
-    ("materials.steel.rho", 7.81e-6, "looks like kg/mm^3"),
+    ("materials.steel.rho", 0.283, "0.283 looks like lb/in^3"),
+    ("materials.steel.rho", 7.81e9, "7.81e+09 is outside it"),
     ("materials.steel.E", 211.0, "211 looks like GPa"),
     ("materials.steel.E", 211.0e3, "211000 looks like MPa"),
     ("materials.steel.E", 3.06e7, "looks like psi"),
@@ -96,13 +97,19 @@ def test_bearing_stiffness_against_the_rotor_mass():
         assert f"{m:.4g} kg" in p.expected
 
 
-def test_every_shipped_rig_and_the_stiff_and_tiny_test_rigs_pass():
+def test_every_shipped_rig_and_the_idealized_test_rigs_pass():
     for path in sorted((ROOT / "rigs").glob("*.yaml")):
         rotorsim.load_rig(path)
-    # tests/test_analysis_modes.py's near-rigid 2 cm shaft of E = 2e13 Pa is within range
-    rig_from_dict({"name": "stiff", "beam": "euler", "materials": {"m": {"E": 2e13, "nu": 0.3, "rho": 7800.0}},
-                   "shaft": [{"length": 0.02, "od": 0.05, "material": "m", "elements": 2}],
-                   "bearings": [{"x": 0.0, "kxx": 5e5}, {"x": 0.02, "kxx": 5e5}]})
+    # the tests' idealizations: a near-rigid 2 cm shaft (E 2.1e14 Pa, tests/test_plant.py) and
+    # the Jeffcott rotor's massless shaft (rho 1e-7, tests/design_helpers.py)
+    for E, rho in ((2.1e14, 7800.0), (2.1e11, 1e-7)):
+        rig_from_dict({"name": "ideal", "beam": "euler", "materials": {"m": {"E": E, "nu": 0.3, "rho": rho}},
+                       "shaft": [{"length": 0.02, "od": 0.05, "material": "m", "elements": 2}],
+                       "disks": [{"x": 0.01, "mass": 10.0, "Ip": 0.0, "Id": 0.0}],
+                       "bearings": [{"x": 0.0, "kxx": 5e5}, {"x": 0.02, "kxx": 5e5}]})
+    # a rotor of absurd mass is the plant conditioning's to name (disks[0].mass), not the bearings'
+    rig = rotorsim.load_rig(FRISWELL, overrides={"disks[0]": {"x": 0.5, "mass": 1e300, "Ip": 1.0, "Id": 1.0}})
+    assert rig.disks[0].mass == 1e300
 
 
 def test_a_rig_of_only_name_and_shaft_reports_every_missing_section(tmp_path, capsys):

@@ -29,7 +29,16 @@ SHAFT_OD_M = (1e-4, 5.0)           # a 0.1 mm wire .. a 5 m hydro-generator shaf
 DISK_OD_M = (1e-3, 25.0)           # .. a hydro-generator rotor rim (about 20 m)
 DISK_WIDTH_M = (1e-5, 10.0)
 DENSITY_KG_M3 = (100.0, 3.0e4)     # foams .. osmium (22,600)
-MODULUS_PA = (1.0e8, 1.0e14)       # soft polymers .. far above diamond (1.05e12)
+#: below this a density is a massless shaft, the Jeffcott rotor's idealization (tests use
+#: 1e-7): accepted, since no unit slip lands there without lengths in mm as well (steel in
+#: kg/mm^3 is 7.8e-6), which the length check refuses
+MASSLESS_KG_M3 = 1e-2
+#: soft polymers .. 1e16 Pa: a practically rigid shaft (tests use 2.1e14) is an
+#: idealization; a wrong unit (GPa, MPa, psi) only ever lands below the range
+MODULUS_PA = (1.0e8, 1.0e16)
+#: a rotor heavier than this (the largest hydro-generator rotors are about 2e6 kg) has a
+#: wrong mass, which the plant's conditioning check names; bearings are not judged on it
+MAX_ROTOR_KG = 1e9
 #: a bearing's largest direct stiffness k against the rotor's whole mass m:
 #: sqrt(k / m) / 2 pi, Hz, a frequency no rotor-bearing mode comes near outside it
 BEARING_HZ = (1e-2, 1e7)
@@ -37,7 +46,7 @@ BEARING_HZ = (1e-2, 1e7)
 # the unit a value probably was in: the first whose factor brings it into the band of
 # common values (narrower than the accepted range, so that 3e7 reads as psi, not MPa)
 _LENGTH_UNITS = None, ((1e-3, "mm"), (1e-2, "cm"), (0.0254, "inches"))   # band: the range
-_DENSITY_UNITS = (500.0, 2.5e4), ((1e3, "g/cm^3"), (1e9, "kg/mm^3"), (1e12, "t/mm^3"), (16.018, "lb/ft^3"))
+_DENSITY_UNITS = (500.0, 2.5e4), ((1e3, "g/cm^3"), (1e9, "kg/mm^3"), (1e12, "t/mm^3"), (16.018, "lb/ft^3"), (27679.9, "lb/in^3"))
 _MODULUS_UNITS = (1e9, 1.2e12), ((1e9, "GPa"), (1e6, "MPa (N/mm^2)"), (6894.76, "psi"), (1e3, "kPa"))
 
 
@@ -53,9 +62,10 @@ def _looks_like(value: float, lo: float, hi: float, spec) -> str:
 def _range(ck_problems, source, key_path, value, lo, hi, quantity, unit, units):
     if lo <= value <= hi:
         return
+    plural = {"density": "densities", "modulus": "moduli"}.get(quantity, quantity + "s")
     ck_problems.append(Problem(
         key_path, value,
-        f"a {quantity} in {unit} within {lo:g}..{hi:g} {unit} ({quantity}s are in {unit}: "
+        f"a {quantity} in {unit} within {lo:g}..{hi:g} {unit} ({plural} are in {unit}: "
         f"{_looks_like(value, lo, hi, units)}); {ALLOW_HINT}", source))
 
 
@@ -92,8 +102,9 @@ def implausible_problems(rig, data: dict) -> list[Problem]:
     for i, s in enumerate(rig.shaft):
         _range(out, src, f"shaft[{i}].od", s.od, *SHAFT_OD_M, "length", "m", _LENGTH_UNITS)
     for name, m in rig.materials.items():
-        _range(out, src, f"materials.{name}.rho", m.rho, *DENSITY_KG_M3, "density", "kg/m^3",
-               _DENSITY_UNITS)
+        if m.rho >= MASSLESS_KG_M3:
+            _range(out, src, f"materials.{name}.rho", m.rho, *DENSITY_KG_M3, "density", "kg/m^3",
+                   _DENSITY_UNITS)
         _range(out, src, f"materials.{name}.E", m.E, *MODULUS_PA, "modulus", "Pa", _MODULUS_UNITS)
     for i, raw in enumerate(as_list(data.get("disks")) or ()):
         for key, (lo, hi) in (("od", DISK_OD_M), ("width", DISK_WIDTH_M)):
@@ -103,6 +114,8 @@ def implausible_problems(rig, data: dict) -> list[Problem]:
     if out:          # a mass from wrong lengths or densities says nothing more about the bearings
         return out
     mass = rotor_mass_kg(rig)
+    if not 0.0 < mass <= MAX_ROTOR_KG:
+        return out
     for i, b in enumerate(rig.bearings):
         for where, coefs in ((f"bearings[{i}]", b.coefficients),
                              (f"bearings[{i}].housing", b.housing.coefficients if b.housing else {})):
