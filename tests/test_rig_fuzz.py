@@ -302,6 +302,7 @@ def test_denormals_and_filters_are_blamed_on_their_own_keys():
     assert "subnormal" in _refused_at(data)["controller.A[0][0]"]
 
 
+@pytest.mark.slow   # parsing 20,000 numbers of YAML twice: 6 s on the shared machine
 def test_a_large_speed_table_checks_fast(tmp_path, capsys, monkeypatch):
     """``check`` of a 10,000-point table looks the table up a handful of times, not per
     breakpoint (it took 19 s when each breakpoint re-converted the table, and 12 s more

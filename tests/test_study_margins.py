@@ -105,6 +105,7 @@ def test_a_bad_margins_compute_in_a_study_file_exits_2_naming_it(small, capsys):
     assert "compute[0].freq_points" in capsys.readouterr().err
 
 
+@pytest.mark.slow   # the quick subset's longest (8.5 s on the shared machine): a whole tune
 def test_the_one_line_tune_with_a_sensitivity_peak_constraint_runs_end_to_end(small, capsys):
     out = small / "out"
     argv = ["tune", str(small / "small.yaml"), "--vary", "controller.kp", "-160", "20", "--minimize", "peak",

@@ -35,6 +35,8 @@ def test_the_long_cases_are_marked_slow():
         "test_linearize.py::test_python_control_response_of_the_export_equals_frf",
         "test_report.py::test_report_of_the_avc_rig_has_the_closed_loop_pages",
         "test_report.py::test_report_of_friswell_has_every_section",
+        "test_study_margins.py::test_the_one_line_tune_with_a_sensitivity_peak_constraint_runs_end_to_end",
+        "test_rig_fuzz.py::test_a_large_speed_table_checks_fast",
     }
     # the fuzzing's own findings stay in the quick subset
     assert "test_rig_fuzz.py::test_the_cases_the_fuzzing_found" not in _slow_tests()
