@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from .. import budget
 from ..fe.banded import band_to_sparse
@@ -175,6 +174,10 @@ def closed_loop_campbell(rig, speeds_rpm, avc: bool | None = None, max_frequency
         else None
     ctrl = plant.controller if plant.closed else None
     sensors, actuators = loop_ports(plant)
+    # scipy.optimize costs a second of imports on this machine: every command that imports
+    # rotorsim.analysis paid it (issue 23 item 1); only this diagram's tracking needs it
+    from scipy.optimize import linear_sum_assignment
+
     tracks, live, prev = [], [], []
     for speed in speeds:
         if reduced is None:
