@@ -5,8 +5,9 @@
 - :func:`fixed_costs`: every command on a shipped rig with the least work it accepts
   (2 points, 2 modes, a 0.01 s run-up), against a bare ``python -c "import numpy, yaml"``:
   what a user waits before any command starts working (issue 23 item 1; the goal is at most
-  4x the bare start).  ``python -m benchmarks.cli_timing [--runs N]`` writes
-  ``results/cli_timing.json`` (or ``--out``) with the machine's load average.
+  4x the bare start), the bare start timed beside each run.  ``python -m benchmarks.cli_timing
+  [--runs N] [COMMAND ...]`` writes ``results/cli_timing.json`` (or ``--out``) with the
+  machine's load average.
 
 The first run of each fills (or confirms) numba's on-disk cache and is not counted; the
 following runs are each a new process, timed with ``time.perf_counter`` around
@@ -80,39 +81,47 @@ COMMANDS = {
 BARE = [sys.executable, "-c", "import numpy, yaml"]
 
 
-def _median_wall(cmd, runs: int, env) -> dict:
-    times = []
-    for k in range(runs + 1):
-        t0 = time.perf_counter()
-        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
-        dt = time.perf_counter() - t0
-        if proc.returncode != 0:
-            return {"error": f"exit {proc.returncode}: {proc.stderr.strip()[-300:]}"}
-        if k:
-            times.append(dt)
-    return {"median_s": statistics.median(times), "min_s": min(times), "times_s": times}
+def _wall(cmd, env) -> float | str:
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
+    dt = time.perf_counter() - t0
+    return dt if proc.returncode == 0 else f"exit {proc.returncode}: {proc.stderr.strip()[-300:]}"
 
 
 def fixed_costs(runs: int = 5, commands=None) -> dict:
-    """Median wall time of each command (least work) and of the bare numpy + yaml start."""
+    """Median wall time of each command (least work) and of the bare numpy + yaml start.
+
+    The bare start is timed next to every run of a command (bare, command, bare, command,
+    ...), and each command's ratio is against the bare runs made beside it: on a shared
+    machine the load changes within minutes, and a ratio of neighbours follows it."""
     env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=ROOT)
     load_before = os.getloadavg()
-    bare = _median_wall(BARE, runs, env)
-    out = {"bare_numpy_yaml": bare, "commands": {}}
+    out = {"commands": {}}
+    all_bare = []
     for name in commands or COMMANDS:
-        res = _median_wall([sys.executable, "-m", "rotorsim", *COMMANDS[name]], runs, env)
-        if "median_s" in res:
-            res["ratio_to_bare"] = res["median_s"] / bare["median_s"]
-            print(f"  {name:>22}: {res['median_s']:.2f} s, {res['ratio_to_bare']:.1f}x the bare start",
-                  flush=True)
-        else:
-            print(f"  {name:>22}: {res['error']}", flush=True)
-        out["commands"][name] = {"argv": COMMANDS[name], **res}
+        cmd = [sys.executable, "-m", "rotorsim", *COMMANDS[name]]
+        first = _wall(cmd, env)               # fills or confirms numba's cache: not counted
+        if isinstance(first, str):
+            out["commands"][name] = {"argv": COMMANDS[name], "error": first}
+            print(f"  {name:>22}: {first}", flush=True)
+            continue
+        bare, times = [], []
+        for _ in range(runs):
+            bare.append(_wall(BARE, env))
+            times.append(_wall(cmd, env))
+        all_bare += bare
+        res = {"argv": COMMANDS[name], "median_s": statistics.median(times), "min_s": min(times),
+               "times_s": times, "bare_median_s": statistics.median(bare),
+               "ratio_to_bare": statistics.median(times) / statistics.median(bare)}
+        out["commands"][name] = res
+        print(f"  {name:>22}: {res['median_s']:.2f} s, {res['ratio_to_bare']:.1f}x the bare start beside it "
+              f"({res['bare_median_s']:.2f} s)", flush=True)
+    out["bare_numpy_yaml"] = {"median_s": statistics.median(all_bare), "min_s": min(all_bare)} if all_bare else {}
     out.update(runs=runs, load_average_before=load_before, load_average_after=os.getloadavg(),
                python=sys.version.split()[0],
                date_utc=time.strftime("%Y-%m-%d %H:%M", time.gmtime()))
-    print(f"  bare python -c 'import numpy, yaml': {bare['median_s']:.2f} s; load "
-          f"{load_before[0]:.1f} -> {out['load_average_after'][0]:.1f}", flush=True)
+    print(f"  bare python -c 'import numpy, yaml': median {out['bare_numpy_yaml'].get('median_s', float('nan')):.2f} s; "
+          f"load {load_before[0]:.1f} -> {out['load_average_after'][0]:.1f}", flush=True)
     return out
 
 
