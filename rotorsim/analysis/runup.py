@@ -54,7 +54,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .. import budget
-from ..errors import InputError, Problem
+from ..errors import MISSING, InputError, Problem
 from ..fe.assembly import RPM
 from ..fe.banded import band_to_sparse
 from ..fe.transient_kernels import split_block, split_block_numpy, trapezoid_block, trapezoid_block_numpy
@@ -203,7 +203,9 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         ("stop_rpm", stop_rpm, "a finite speed >= 0", not (0.0 <= stop_rpm < np.inf)),
         ("duration_s", duration_s, "a finite duration > 0", not (0.0 < duration_s < np.inf))) if bad]
     if not np.any(plant.imbalance):
-        problems.append(Problem("imbalance", None, "at least one imbalance for a run-up", plant.source))
+        problems.append(Problem("imbalance", MISSING, "at least one imbalance for a run-up (an `imbalance: "
+                                "[{x, amount}]` list in the rig, or --set / overrides={'imbalance': [...]})",
+                                plant.source))
     if problems:
         raise InputError(problems)
     top = stop_rpm if speed_rpm is None else max(start_rpm, stop_rpm, float(np.max(np.abs(

@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import budget
 from ..columns import column
-from ..errors import InputError, Problem
+from ..errors import MISSING, InputError, Problem
 from ..fe.assembly import RPM
 from ..plant import as_plant
 from ..plant.frequency import solve
@@ -269,7 +269,9 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
     """
     plant = as_plant(rig, avc)
     if not np.any(plant.imbalance):
-        raise InputError([Problem("imbalance", None, "at least one imbalance for a sweep", plant.source)])
+        raise InputError([Problem("imbalance", MISSING, "at least one imbalance for a sweep (an `imbalance: "
+                                  "[{x, amount}]` list in the rig, or --set / overrides={'imbalance': [...]})",
+                                  plant.source)])
     speeds = np.asarray(speeds_rpm, float)
     budget.check_sweep(plant, speeds.size, n_at=len(at), source=plant.source)
     probes = response_probes(plant, at)
