@@ -57,7 +57,8 @@ def _commands():
     for doc, line, lang, text, runnable in BLOCKS:
         if lang not in ("", "bash", "sh", "console", "text") or not runnable:
             continue
-        for i, ln in enumerate(text.splitlines()):
+        lines = text.replace("\\\n", " ").splitlines()       # shell line continuations joined
+        for i, ln in enumerate(lines):
             for part in ln.split("&&"):
                 part = part.split("#", 1)[0].strip().removeprefix("$ ").strip()
                 if part.startswith("rotorsim "):
