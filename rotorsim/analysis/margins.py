@@ -22,13 +22,23 @@ the Schur complement; closing loop ``i`` too gives ``u_i = r_i / (1 + L_i)``, th
   (A below 3, B below 4, C below 5, D above); and for the whole controller the peak of
   the largest singular value of ``S``.
 
-Margins without a crossing are ``None`` (infinite).  They describe a loop whose closed
-loop is stable (``rotorsim stability`` says so; a margin does not).  Frequencies: a log
-grid (default 1 Hz .. 10 kHz, 401 points, 100 per decade, 2.3 % apart), every crossing refined by a
-local root search and every peak (the three largest local maxima of each curve on the
-grid) by a golden
-section search, both on the plant's exact frequency response (see
-:mod:`rotorsim.analysis.loop_search`).
+Gain margins: ``upper`` the smallest increase (dB > 0) and ``lower`` the smallest decrease
+(dB < 0) of the loop gain that puts ``L_i`` on -1, one for each side of the crossovers;
+an open-loop-unstable loop (negative stiffness: a magnetic bearing) crosses the negative
+real axis at 0 Hz, where ``L_i(0) < -1``, and has a lower margin there.  Margins without a
+crossing are ``None`` (infinite).  With them the Nyquist count: ``P``, the growing poles of
+``L_i`` (loop ``i`` cut, the others closed), ``N``, its counterclockwise encirclements of
+-1, and the closed loop's growing poles ``Z = P - N`` (0: stable), from the generalized
+Nyquist criterion (:mod:`rotorsim.analysis.margins_poles`).  Margins describe a loop whose
+closed loop is stable; ``Z`` says whether it is (and ``rotorsim stability`` says so by
+eigenvalues).
+
+Frequencies: the log grid (default 1 Hz .. 10 kHz, 401 points), seeded with every
+lightly damped pole of the open-loop plant and the controller and bisected until no pair
+of crossings can hide in an interval (:mod:`rotorsim.analysis.crossovers`); each crossing
+refined by a root search on the plant's exact frequency response, each peak (the three
+largest local maxima of each curve on the log grid) by a golden-section search
+(:mod:`rotorsim.analysis.loop_search`).
 """
 from __future__ import annotations
 
@@ -41,7 +51,9 @@ from ..errors import InputError, Problem
 from ..plant import as_plant
 from ..plant.frequency import command_loop_gain
 from ..results_repr import short_repr
-from .loop_search import local_maxima, refine_maxima, refine_roots, sign_changes
+from .crossovers import crossovers, refine_grid, seed_frequencies, take_phase_crossover, windings
+from .loop_search import local_maxima, refine_maxima
+from .margins_poles import controller_poles, plant_open_poles
 from .response import check_frequencies
 
 ZONE_LIMITS = ((3.0, "A"), (4.0, "B"), (5.0, "C"))     # ISO 14839-3 peak sensitivity; D above
@@ -83,6 +95,12 @@ class LoopMargins:
     phase_crossover_hz: np.ndarray      # of the gain margin
     sensitivity_peak: np.ndarray
     sensitivity_peak_hz: np.ndarray
+    upper_gain_margin_db: np.ndarray = None     # the smallest increase that destabilizes (> 0 dB)
+    lower_gain_margin_db: np.ndarray = None     # the smallest decrease (< 0 dB)
+    upper_phase_crossover_hz: np.ndarray = None
+    lower_phase_crossover_hz: np.ndarray = None
+    open_loop_unstable_poles: np.ndarray = None     # P of L_i (int; -1: not counted)
+    encirclements: np.ndarray = None                # N: counterclockwise of -1 by L_i (int)
 
     @property
     def zone(self) -> list:
@@ -92,6 +110,11 @@ class LoopMargins:
 def _finite(a) -> list:
     """JSON: an infinite margin (no crossing) is null."""
     return [float(v) if np.isfinite(v) else None for v in np.asarray(a, float)]
+
+
+def _counts(a, known) -> list:
+    """JSON: a Nyquist count, null where it was not counted."""
+    return [int(v) if k else None for v, k in zip(a, known)]
 
 
 @dataclass
@@ -108,6 +131,8 @@ class MarginsResult:
     undriven: list = field(default_factory=list)
     delay_s: float = 0.0
     rig_name: str = ""
+    closed_loop_unstable_poles: np.ndarray = None     # Z = P - N per speed (int)
+    nyquist_counted: np.ndarray = None                # per speed: the counts are resolved
 
     @property
     def zone_mimo(self) -> list:
@@ -121,7 +146,15 @@ class MarginsResult:
                            "sensitivity_peak": lp.sensitivity_peak.tolist(), "zone": lp.zone,
                            "gain_crossover_hz": _finite(lp.gain_crossover_hz),
                            "phase_crossover_hz": _finite(lp.phase_crossover_hz),
-                           "sensitivity_peak_hz": lp.sensitivity_peak_hz.tolist()} for lp in self.loops],
+                           "sensitivity_peak_hz": lp.sensitivity_peak_hz.tolist(),
+                           "upper_gain_margin_db": _finite(lp.upper_gain_margin_db),
+                           "lower_gain_margin_db": _finite(lp.lower_gain_margin_db),
+                           "upper_phase_crossover_hz": _finite(lp.upper_phase_crossover_hz),
+                           "lower_phase_crossover_hz": _finite(lp.lower_phase_crossover_hz),
+                           "open_loop_unstable_poles": _counts(lp.open_loop_unstable_poles, self.nyquist_counted),
+                           "encirclements": _counts(lp.encirclements, self.nyquist_counted)}
+                          for lp in self.loops],
+                "closed_loop_unstable_poles": _counts(self.closed_loop_unstable_poles, self.nyquist_counted),
                 "sensitivity_peak_mimo": self.sensitivity_peak_mimo.tolist(), "zone_mimo": self.zone_mimo,
                 "sensitivity_peak_mimo_hz": self.sensitivity_peak_mimo_hz.tolist(),
                 "frequency_grid_hz": {"from": float(self.freq_hz[0]), "to": float(self.freq_hz[-1]),
@@ -133,11 +166,17 @@ class MarginsResult:
         data = [self.speed_rpm]
         for lp in self.loops:
             for q in ("gain_margin_db", "phase_margin_deg", "delay_margin_s", "gain_crossover_hz",
-                      "phase_crossover_hz", "sensitivity_peak", "sensitivity_peak_hz"):
+                      "phase_crossover_hz", "sensitivity_peak", "sensitivity_peak_hz", "upper_gain_margin_db",
+                      "lower_gain_margin_db", "upper_phase_crossover_hz", "lower_phase_crossover_hz"):
                 cols.append(f"{lp.actuator}_{q}")
                 data.append(getattr(lp, q))
         cols += ["mimo_sensitivity_peak", "mimo_sensitivity_peak_hz"]
         data += [self.sensitivity_peak_mimo, self.sensitivity_peak_mimo_hz]
+        cols += [f"{lp.actuator}_{q}" for lp in self.loops for q in ("open_loop_unstable_poles", "encirclements")]
+        data += [np.where(self.nyquist_counted, getattr(lp, q), np.inf) for lp in self.loops
+                 for q in ("open_loop_unstable_poles", "encirclements")]
+        cols.append("closed_loop_unstable_poles")
+        data.append(np.where(self.nyquist_counted, self.closed_loop_unstable_poles, np.inf))
         rows = [["" if not np.isfinite(v) else float(v) for v in r] for r in zip(*data)]
         zones = [[lp.zone for lp in self.loops] + [self.zone_mimo]]
         cols += [f"{lp.actuator}_zone" for lp in self.loops] + ["mimo_zone"]
@@ -147,7 +186,8 @@ class MarginsResult:
 
     def summary(self) -> str:
         s = self.speed_rpm
-        lines = [f"{self.rig_name}: loop margins and sensitivity, {s[0]:g}..{s[-1]:g} rpm ({s.size} speeds), "
+        at = f"at {s[0]:g} rpm" if s.size == 1 else f"{s[0]:g}..{s[-1]:g} rpm ({s.size} speeds)"
+        lines = [f"{self.rig_name}: loop margins and sensitivity, {at}, "
                  f"loops broken at each actuator's command with the others closed"
                  + (f", {self.delay_s:g} s added delay" if self.delay_s else "")]
         for lp in self.loops:
@@ -157,12 +197,17 @@ class MarginsResult:
                     return None, None
                 k = int(np.flatnonzero(fin)[np.argmin(np.abs(a[fin]) if low else -a[fin])])
                 return a[k], s[k]
-            gm, gs = worst(lp.gain_margin_db)
+            up, us = worst(lp.upper_gain_margin_db)
+            lo, ls = worst(lp.lower_gain_margin_db)
             pm, ps = worst(lp.phase_margin_deg)
             dm, ds = worst(lp.delay_margin_s)
             k = int(np.argmax(lp.sensitivity_peak))
-            text = [f"  {lp.actuator}: gain margin " + ("none (no phase crossover)" if gm is None else
-                                                        f"{gm:.2f} dB at {gs:g} rpm"),
+            gain = ("gain margin none (no phase crossover)" if up is None and lo is None else
+                    "gain margin " + ", ".join(t for t in (
+                        None if up is None else f"+{up:.2f} dB at {us:g} rpm",
+                        None if lo is None else f"{lo:.2f} dB (x{10 ** (lo / 20):.3g}, lowering the gain) at "
+                                                f"{ls:g} rpm") if t))
+            text = [f"  {lp.actuator}: {gain}",
                     "phase margin " + ("none (no gain crossover)" if pm is None else f"{pm:.1f} deg at {ps:g} rpm"),
                     "delay margin " + ("none" if dm is None else f"{dm:.3g} s at {ds:g} rpm"),
                     f"peak |S| {lp.sensitivity_peak[k]:.3f} (zone {lp.zone[k]}) at "
@@ -174,8 +219,24 @@ class MarginsResult:
                      "(ISO 14839-3: A < 3, B < 4, C < 5, D above)")
         if self.undriven:
             lines.append(f"  not driven by the controller (no loop): {', '.join(self.undriven)}")
-        lines.append("  margins hold for a stable closed loop: check it with rotorsim stability")
+        lines.append(self._nyquist_line())
         return "\n".join(lines)
+
+    def _nyquist_line(self) -> str:
+        """The Nyquist count in words: where the closed loop is stable, where not, where not counted."""
+        z, ok, s = self.closed_loop_unstable_poles, self.nyquist_counted, self.speed_rpm
+        p = [int(np.max(lp.open_loop_unstable_poles[ok])) if np.any(ok) else 0 for lp in self.loops]
+        head = (f"  Nyquist (P growing poles of each broken loop, up to {max(p)}; closed loop Z = P - N): "
+                if np.any(ok) else "  Nyquist: ")
+        if not np.any(ok):
+            return head + "not counted (the band's top does not reach |L| << 1, or a turn is unresolved)"
+        bad = ok & (z != 0)
+        text = head + ("closed loop stable at every counted speed" if not np.any(bad) else
+                       f"CLOSED LOOP UNSTABLE at {np.sum(bad)} speed(s) from {s[bad][0]:g} rpm (Z = "
+                       f"{int(z[bad][0])}): the margins do not apply there")
+        if not np.all(ok):
+            text += f"; not counted at {np.sum(~ok)} speed(s)"
+        return text
 
     def plot(self):
         from ..plots.margins import plot_margins
@@ -198,15 +259,60 @@ def _loop_gains(Lu, driven):
     return out, S
 
 
+def _loop_gains(Lu, driven):
+    """L_i (n_pts, n_driven) by the Schur complement, S = (I + Lu)^-1 on the driven commands and
+    ``det(I + Lu_oo)`` of the other loops (n_pts, n_driven; 1 for a single loop)."""
+    Ld = Lu[:, driven][:, :, driven]
+    n = len(driven)
+    out = np.zeros(Ld.shape[:2], complex)
+    dets = np.ones(Ld.shape[:2], complex)
+    for i in range(n):
+        o = [j for j in range(n) if j != i]
+        out[:, i] = Ld[:, i, i]
+        if o:
+            io, oi = Ld[:, i, o][:, None, :], Ld[:, o, i][:, :, None]
+            oo = np.eye(n - 1)[None] + Ld[:, o][:, :, o]
+            out[:, i] -= (io @ np.linalg.solve(oo, oi))[:, 0, 0]
+            dets[:, i] = np.linalg.det(oo)
+    S = np.linalg.inv(np.eye(n)[None] + Ld)
+    return out, S, dets
+
+
+def margins_estimate(plant, n_speeds: int, n_freq: int) -> budget.Estimate:
+    """The work of :func:`margins`: the grid, its seeds and bisections (counted as 400 more
+    frequencies per speed) and one eigen solution of the open-loop plant per speed."""
+    parts = [budget.sweep_estimate(plant, n_speeds * (n_freq + 400)), budget.stability_estimate(plant, n_speeds)]
+    return budget.Estimate(max(e.memory_bytes for e in parts), sum(e.seconds for e in parts),
+                           " + ".join(e.work for e in parts))
+
+
+def _check_args(plant, speeds_rpm, freq_hz, delay_s):
+    if plant.controller is None:
+        raise InputError([Problem("controller", None, "a rig with a controller (margins are of its loops)",
+                                  plant.source)])
+    if delay_s and not (np.isfinite(delay_s) and delay_s > 0):
+        raise InputError([Problem("delay_s", delay_s, "a finite delay >= 0 s", "arguments")])
+    speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
+    if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)):
+        raise InputError([Problem("speeds_rpm", speeds_rpm, "one or more finite speeds", "arguments")])
+    f = np.geomspace(*DEFAULT_GRID) if freq_hz is None else check_frequencies(freq_hz)
+    if f.size < 3 or np.any(f <= 0) or np.any(np.diff(f) <= 0):
+        raise InputError([Problem("freq_hz", f.tolist()[:3], "at least 3 increasing frequencies > 0 Hz",
+                                  "arguments")])
+    return speeds, f
+
+
 def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None, delay_s: float = 0.0,
             kernel: str = "numba") -> MarginsResult:
-    """Gain, phase and delay margins and sensitivity peaks of every loop at each speed.
+    """Gain, phase and delay margins, Nyquist counts and sensitivity peaks of every loop at each speed.
 
-    ``freq_hz``: the log grid that finds crossings and peaks (default 1 Hz .. 10 kHz, 401
-    points); every crossing and peak is then refined by local solves.  ``detail_speed_rpm``:
-    the speed whose Nyquist and sensitivity curves the result keeps (default: the speed of
-    the largest MIMO peak).  ``delay_s``: a pure delay added in every controller channel
-    (a design study, and the analytic test's delay).  The loop is always the closed one.
+    ``freq_hz``: the log grid the search starts from (default 1 Hz .. 10 kHz, 401
+    points), seeded and bisected so that no crossover is missed
+    (:mod:`rotorsim.analysis.crossovers`); every crossing and peak is then refined by
+    local solves.  ``detail_speed_rpm``: the speed whose Nyquist and sensitivity curves
+    the result keeps (default: the speed of the largest MIMO peak).  ``delay_s``: a pure
+    delay added in every controller channel (a design study, and the analytic test's
+    delay).  The loop is always the closed one.
 
     Examples
     --------
@@ -216,85 +322,102 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     >>> res.loops[0].phase_margin_deg, res.zone_mimo                             # doctest: +SKIP
     """
     plant = as_plant(rig)
-    if plant.controller is None:
-        raise InputError([Problem("controller", None, "a rig with a controller (margins are of its loops)",
-                                  plant.source)])
+    speeds, f = _check_args(plant, speeds_rpm, freq_hz, delay_s)
     plant = plant.with_loop("closed")
     if delay_s:
-        if not (np.isfinite(delay_s) and delay_s > 0):
-            raise InputError([Problem("delay_s", delay_s, "a finite delay >= 0 s", "arguments")])
         plant = replace(plant, controller=_Delayed(plant.controller, delay_s))
-    speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
-    if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)):
-        raise InputError([Problem("speeds_rpm", speeds_rpm, "one or more finite speeds", "arguments")])
-    f = np.geomspace(*DEFAULT_GRID) if freq_hz is None else check_frequencies(freq_hz)
-    if f.size < 3 or np.any(f <= 0) or np.any(np.diff(f) <= 0):
-        raise InputError([Problem("freq_hz", f.tolist()[:3], "at least 3 increasing frequencies > 0 Hz",
-                                  "arguments")])
-    budget.check_sweep(plant, speeds.size * (f.size + 200), key_path="speeds_rpm", source=plant.source)
+    budget.require(margins_estimate(plant, speeds.size, f.size), "speeds_rpm", speeds.size, plant.source)
     ctrl_rows = {plant.index_of("actuator", a) for a in plant.controller.outputs}
     driven = [i for i in range(len(plant.actuators)) if i in ctrl_rows]
     undriven = [a.name for i, a in enumerate(plant.actuators) if i not in ctrl_rows]
     ns, nf, nl = speeds.size, f.size, len(driven)
 
     def evaluate(spin, x):
-        """(L, S) at points (spin rpm, log f); a point asked for twice (loops of equal
-        brackets, as symmetric loops have) is solved once."""
+        """(L, S, det(I + L_others)) at points (spin rpm, log f; -inf: 0 Hz); a point asked
+        for twice (loops of equal brackets, as symmetric loops have) is solved once."""
         pts, back = np.unique(np.c_[spin, x], axis=0, return_inverse=True)
-        L_, S_ = _loop_gains(command_loop_gain(plant, pts[:, 0], 2 * np.pi * np.exp(pts[:, 1]), kernel), driven)
+        with np.errstate(all="ignore"):
+            Lu = command_loop_gain(plant, pts[:, 0], 2 * np.pi * np.exp(pts[:, 1]), kernel)
+            L_, S_, D_ = _loop_gains(Lu, driven)
         back = back.reshape(-1)
-        return L_[back], S_[back]
+        return L_[back], S_[back], D_[back]
 
-    L, S = evaluate(np.repeat(speeds, nf), np.tile(np.log(f), ns))
+    x = np.log(f)
+    L, S, _ = evaluate(np.repeat(speeds, nf), np.tile(x, ns))
     L = L.reshape(ns, nf, nl)
     sigma = np.linalg.svd(S, compute_uv=False)[:, 0].reshape(ns, nf)
+    if not (np.all(np.isfinite(L)) and np.all(np.isfinite(sigma))):
+        raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
+                                  "dynamic stiffness is not singular", plant.source)])
     sens = np.abs(1.0 / (1.0 + L))
-    x = np.log(f)
-    res = {k: np.full((ns, nl), np.inf) for k in ("gm", "pm", "dm", "wgc", "wpc")}
-    # curves: (speed, loop) pairs flattened; c -> (c // nl, c % nl)
-    curves_L = np.moveaxis(L, 2, 1).reshape(ns * nl, nf)
-    spin_of = np.repeat(speeds, nl)
-    loop_of = np.tile(np.arange(nl), ns)
+    spin_of, loop_of = np.repeat(speeds, nl), np.tile(np.arange(nl), ns)
+    n_curves = ns * nl
 
-    def L_at(c, xs):
-        return evaluate(spin_of[c], xs)[0][np.arange(c.size), loop_of[c]]
+    def LD_at(c, xs):
+        L_, _, D_ = evaluate(spin_of[c], xs)
+        return L_[np.arange(c.size), loop_of[c]], D_[np.arange(c.size), loop_of[c]]
 
-    # gain crossovers: log|L| = 0
-    g = np.log(np.maximum(np.abs(curves_L), 1e-300))
-    c, k = sign_changes(g, np.abs(curves_L) > 0)
-    if c.size:
-        xr = refine_roots(lambda cc, xx: np.log(np.abs(L_at(cc, xx))), c, x[k], x[k + 1], g[c, k], g[c, k + 1])
-        Lr = L_at(c, xr)
-        pm = np.rad2deg(np.angle(-Lr))                # 180 + arg L in (-180, 180]
-        w = 2 * np.pi * np.exp(xr)
-        dm = np.mod(np.angle(-Lr), 2 * np.pi) / w
-        for j in range(c.size):
-            s_, l_ = divmod(int(c[j]), nl)
-            if pm[j] < res["pm"][s_, l_] or not np.isfinite(res["pm"][s_, l_]):
-                res["pm"][s_, l_], res["wgc"][s_, l_] = pm[j], np.exp(xr[j])
-            res["dm"][s_, l_] = min(res["dm"][s_, l_], dm[j])
-    # phase crossovers: Im L = 0 with Re L < 0 (sin of the angle: smooth and scale-free)
-    h = curves_L.imag / np.maximum(np.abs(curves_L), 1e-300)
-    c, k = sign_changes(h, curves_L.real < 0)
-    if c.size:
-        xr = refine_roots(lambda cc, xx: (lambda v: v.imag / np.abs(v))(L_at(cc, xx)), c, x[k], x[k + 1],
-                          h[c, k], h[c, k + 1])
-        gm = -20 * np.log10(np.abs(L_at(c, xr)))
-        for j in range(c.size):
-            s_, l_ = divmod(int(c[j]), nl)
-            if abs(gm[j]) < abs(res["gm"][s_, l_]):
-                res["gm"][s_, l_], res["wpc"][s_, l_] = gm[j], np.exp(xr[j])
+    # seeds: every lightly damped pole of the open-loop plant and the controller, per speed
+    ctrl_p, ctrl_grow = controller_poles(plant.controller.ctrl if delay_s else plant.controller, f[-1])
+    curve0, x0, p_open = [], [], np.zeros(ns, int)
+    for j, spin in enumerate(speeds):
+        lam, p_open[j] = plant_open_poles(plant, spin)
+        p_open[j] += ctrl_grow
+        xs = np.union1d(x, np.log(seed_frequencies(np.r_[lam, ctrl_p], f[0], f[-1])))
+        for l_ in range(nl):
+            curve0.append(np.full(xs.size, j * nl + l_))
+            x0.append(xs)
+    grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0))
+    res = crossovers(grid, n_curves, lambda c, xs: LD_at(c, xs)[0])
+    # DC: a loop real and below -1 at 0 Hz (negative stiffness) crosses there
+    L0, D0 = LD_at(np.arange(n_curves), np.full(n_curves, -np.inf))
+    dc = np.isfinite(L0) & (np.abs(L0.imag) <= 1e-9 * np.abs(L0)) & (L0.real < 0)
+    for c in np.flatnonzero(dc):
+        take_phase_crossover(res, c, -20 * np.log10(abs(L0[c].real)), 0.0)
+    n_i, ok_i = windings(grid, n_curves, 1 + L0, 1 + grid.L)
+    n_o, ok_o = windings(grid, n_curves, D0, grid.D)
+    p_i = np.repeat(p_open, nl) - n_o                  # growing poles of the others' closed loop
+    z = (p_i - n_i).reshape(ns, nl)
+    counted = np.all((ok_i & ok_o).reshape(ns, nl), axis=1) & np.all(z == z[:, :1], axis=1)
     # peaks of |S_i| and of the largest singular value: refined around each grid maximum
-    curves_S = np.moveaxis(sens, 2, 1).reshape(ns * nl, nf)
-    all_curves = np.vstack([curves_S, sigma])                  # loops, then one MIMO curve per speed
+    peak, peak_hz = _peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
+                           loop_of, evaluate)
+    loops = []
+    shape = (ns, nl)
+    for l_, i in enumerate(driven):
+        col = {k: v.reshape(shape)[:, l_] for k, v in res.items()}
+        loops.append(LoopMargins(plant.actuators[i].name, col["gm"], col["pm"], col["dm"], col["wgc"], col["wpc"],
+                                 peak[:n_curves].reshape(shape)[:, l_], peak_hz[:n_curves].reshape(shape)[:, l_],
+                                 col["gm_up"], col["gm_lo"], col["wpc_up"], col["wpc_lo"],
+                                 p_i.reshape(shape)[:, l_], n_i.reshape(shape)[:, l_]))
+    mimo, mimo_hz = peak[n_curves:], peak_hz[n_curves:]
+    if detail_speed_rpm is None:
+        kd = int(np.argmax(mimo))
+        detail, Ld, sd = float(speeds[kd]), L[kd], sigma[kd]
+    else:
+        detail = float(detail_speed_rpm)
+        Ld, Sd, _ = evaluate(np.full(nf, detail), x)
+        sd = np.linalg.svd(Sd, compute_uv=False)[:, 0]
+    if not np.all(np.isfinite(peak)):
+        raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
+                                  "dynamic stiffness is not singular", plant.source)])
+    return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name,
+                         z[:, 0], counted)
+
+
+def _peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate):
+    """Largest refined peak (value, Hz) of each loop's |S_i| curve, then of each speed's sigma_max."""
+    nf, n_loop_curves = f.size, curves_S.shape[0]
+    all_curves = np.vstack([curves_S, sigma])
     cand, kc = local_maxima(all_curves, PEAK_CANDIDATES)
     lo, hi = x[np.maximum(kc - 1, 0)], x[np.minimum(kc + 1, nf - 1)]
 
     def peak_value(cc, xx):
         out = np.zeros(cc.size)
-        per_loop = cc < ns * nl
-        spin = np.where(per_loop, spin_of[np.minimum(cc, ns * nl - 1)], speeds[np.maximum(cc - ns * nl, 0)])
-        Lp, Sp = evaluate(spin, xx)
+        per_loop = cc < n_loop_curves
+        spin = np.where(per_loop, spin_of[np.minimum(cc, n_loop_curves - 1)],
+                        speeds[np.maximum(cc - n_loop_curves, 0)])
+        Lp, Sp, _ = evaluate(spin, xx)
         ii = np.flatnonzero(per_loop)
         out[ii] = np.abs(1.0 / (1.0 + Lp[ii, loop_of[cc[ii]]]))
         jj = np.flatnonzero(~per_loop)
@@ -310,21 +433,4 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     for j in range(cand.size):           # the largest refined candidate of each curve
         if vp[j] > peak[cand[j]]:
             peak[cand[j]], peak_hz[cand[j]] = vp[j], fp[j]
-    loops = []
-    for l_, i in enumerate(driven):
-        sl = slice(None), l_
-        loops.append(LoopMargins(plant.actuators[i].name, res["gm"][sl], res["pm"][sl], res["dm"][sl],
-                                 res["wgc"][sl], res["wpc"][sl], peak[:ns * nl].reshape(ns, nl)[sl],
-                                 peak_hz[:ns * nl].reshape(ns, nl)[sl]))
-    mimo, mimo_hz = peak[ns * nl:], peak_hz[ns * nl:]
-    if detail_speed_rpm is None:
-        kd = int(np.argmax(mimo))
-        detail, Ld, sd = float(speeds[kd]), L[kd], sigma[kd]
-    else:
-        detail = float(detail_speed_rpm)
-        Ld, Sd = evaluate(np.full(nf, detail), x)
-        sd = np.linalg.svd(Sd, compute_uv=False)[:, 0]
-    if not (np.all(np.isfinite(L)) and np.all(np.isfinite(peak))):
-        raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
-                                  "dynamic stiffness is not singular", plant.source)])
-    return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name)
+    return peak, peak_hz

@@ -1,4 +1,4 @@
-"""``rotorsim margins RIG [--from-rpm A --to-rpm B --points N]``: loop margins and sensitivity."""
+"""``rotorsim margins RIG [--speed-rpm S | --from-rpm A --to-rpm B --points N]``: loop margins and sensitivity."""
 from __future__ import annotations
 
 from .common import add_output_options, add_set_option, emit_result, finite_float, load_cli_rig, refuse, speed_rpm
@@ -12,6 +12,8 @@ def add_parser(sub) -> None:
     p.add_argument("rig", help="rig file (YAML)")
     add_set_option(p)
     add_range_options(p)
+    p.add_argument("--speed-rpm", type=speed_rpm, default=None,
+                   help="one speed, rpm (instead of --from-rpm/--to-rpm/--points)")
     p.add_argument("--from-hz", type=finite_float, default=1.0, help="lowest frequency of the log search grid, Hz")
     p.add_argument("--to-hz", type=finite_float, default=1.0e4, help="highest frequency of the search grid, Hz")
     p.add_argument("--freq-points", type=int, default=401, metavar="N",
@@ -27,10 +29,18 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     from .. import margins
-    from ..budget import check_sweep
+    from ..analysis.margins import margins_estimate
+    from ..budget import require
 
     rig = load_cli_rig(args)
-    default_points(args, rig, cap=61)
+    if args.speed_rpm is not None:
+        given = [o for o, v in (("--from-rpm", args.from_rpm), ("--to-rpm", args.to_rpm), ("--points", args.points))
+                 if v is not None]
+        if given:
+            raise refuse(given[0], getattr(args, given[0][2:].replace("-", "_")),
+                         "either --speed-rpm or a range (--from-rpm/--to-rpm/--points), not both")
+    else:
+        default_points(args, rig, cap=61)
     if args.freq_points < 3:
         raise refuse("--freq-points", args.freq_points, "a whole number of frequencies >= 3")
     if not args.delay_s >= 0:
@@ -38,7 +48,10 @@ def run(args) -> int:
     grid_args = type("G", (), {"from_hz": args.from_hz, "to_hz": args.to_hz, "points": args.freq_points,
                                "spacing": "log"})
     f = frequency_grid(grid_args)
-    speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"),
-                         check=lambda n, key, source: check_sweep(rig, n * f.size, key_path=key, source=source))
+    if args.speed_rpm is not None:
+        speeds = [args.speed_rpm]
+    else:
+        speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"),
+                             check=lambda n, key, source: require(margins_estimate(rig, n, f.size), key, n, source))
     return emit_result(margins(rig, speeds, freq_hz=f, detail_speed_rpm=args.at_rpm,
                                delay_s=float(args.delay_s)), args, "margins")

@@ -25,9 +25,10 @@ def case_estimate(plant, compute) -> budget.Estimate:
             parts.append(budget.stability_estimate(plant, p["points"], p["modes"]))
         elif c.analysis == "runup":
             parts.append(budget.runup_estimate(plant, p["from_rpm"], p["to_rpm"], p["duration_s"], p["modes"]))
-        elif c.analysis == "margins":     # as rotorsim.margins checks itself: the grid and its refinements
+        elif c.analysis == "margins":     # the estimate rotorsim.margins checks itself
+            from ..analysis.margins import margins_estimate
             n = 1 if p["speed_rpm"] is not None else p["points"]
-            parts.append(budget.sweep_estimate(plant, n * (p["freq_points"] + 200)))
+            parts.append(margins_estimate(plant, n, p["freq_points"]))
         else:
             parts.append(budget.campbell_estimate(plant, 1, p["count"]))
     return budget.Estimate(max((e.memory_bytes for e in parts), default=0.0), sum(e.seconds for e in parts),
