@@ -47,10 +47,17 @@ class LinearPlant:
     states: dict = field(default_factory=dict)     # part -> [first, stop) of x
     model: str = "full"
     rig_name: str = ""
+    band_hz: float = 1000.0                  # the model's band: poles above it are the FE mesh's
+    reduction_error: float | None = None     # a reduced model's FRF error over the band (plant_frd)
 
     @property
     def n_states(self) -> int:
         return self.A.shape[0]
+
+    def beyond_band(self, poles=None) -> np.ndarray:
+        """Mask of the poles above the model's band (``|p| / 2 pi > band_hz``)."""
+        p = self.poles() if poles is None else poles
+        return np.abs(p) / (2 * np.pi) > self.band_hz
 
     def poles(self) -> np.ndarray:
         return np.linalg.eigvals(self.A) if self.A.size else np.zeros(0, complex)
@@ -63,24 +70,33 @@ class LinearPlant:
 
     def arrays(self) -> dict:
         """Everything as plain arrays and lists (the JSON, .npz and .mat contents)."""
-        return {"rig": self.rig_name, "speed_rpm": self.speed_rpm, "loop": self.loop, "model": self.model,
-                "inputs": list(self.input_names), "outputs": list(self.output_names),
-                "n_states": self.n_states, "states": {k: list(v) for k, v in self.states.items()},
-                "A": self.A, "B": self.B, "C": self.C, "D": self.D}
+        poles = self.poles()
+        d = {"rig": self.rig_name, "speed_rpm": self.speed_rpm, "loop": self.loop, "model": self.model,
+             "inputs": list(self.input_names), "outputs": list(self.output_names),
+             "n_states": self.n_states, "states": {k: list(v) for k, v in self.states.items()},
+             "A": self.A, "B": self.B, "C": self.C, "D": self.D, "band_hz": self.band_hz,
+             "poles": poles, "poles_beyond_band": self.beyond_band(poles)}
+        if self.reduction_error is not None:
+            d["reduction_error"] = self.reduction_error
+        return d
 
     def to_dict(self) -> dict:
         d = self.arrays()
         for k in "ABCD":
             d[k] = d[k].tolist()
+        d["poles"] = {"real": d["poles"].real.tolist(), "imag": d["poles"].imag.tolist()}
+        d["poles_beyond_band"] = d["poles_beyond_band"].tolist()
         return d
 
     def npz_bytes(self) -> bytes:
         d = self.arrays()
         buf = io.BytesIO()
+        extra = {} if self.reduction_error is None else {"reduction_error": self.reduction_error}
         np.savez(buf, A=self.A, B=self.B, C=self.C, D=self.D, inputs=np.array(d["inputs"], dtype=str),
                  outputs=np.array(d["outputs"], dtype=str), speed_rpm=self.speed_rpm, loop=self.loop,
                  state_parts=np.array(list(self.states), dtype=str),
-                 state_ranges=np.array(list(self.states.values()), dtype=np.int64).reshape(-1, 2))
+                 state_ranges=np.array(list(self.states.values()), dtype=np.int64).reshape(-1, 2),
+                 band_hz=self.band_hz, poles=d["poles"], poles_beyond_band=d["poles_beyond_band"], **extra)
         return buf.getvalue()
 
     def mat_bytes(self) -> bytes:
@@ -93,7 +109,9 @@ class LinearPlant:
                                "inputs": cell(self.input_names), "outputs": cell(self.output_names),
                                "speed_rpm": self.speed_rpm, "loop": self.loop,
                                "state_parts": cell(self.states),
-                               "state_ranges": np.array(list(self.states.values()), float).reshape(-1, 2)},
+                               "state_ranges": np.array(list(self.states.values()), float).reshape(-1, 2),
+                               "band_hz": self.band_hz, "poles": self.poles().reshape(-1, 1),
+                               "poles_beyond_band": self.beyond_band().astype(float).reshape(-1, 1)},
                          oned_as="column")
         return buf.getvalue()
 
@@ -113,13 +131,34 @@ class LinearPlant:
 
     def summary(self) -> str:
         from .growth import judge
-        unstable = int(np.sum(judge(self.A)[1]))
+        poles, grows = judge(self.A)
+        beyond = self.beyond_band(poles)
+        loop = ("LOOP CLOSED: the rig's controller is inside and each command input adds to its command "
+                "(u = r - K y); for controller design export the open-loop plant with --loop open"
+                if self.loop == "closed" else "loop open: actuator commands in, every loop cut (the plant a "
+                "controller is designed for)")
+        model = self.model if self.reduction_error is None else (
+            f"{self.model}, reduction error {100 * self.reduction_error:.3g} % (largest |H_reduced - H| over "
+            f"each channel's largest |H|, {self.band_hz / 1000:g} .. {self.band_hz:g} Hz)")
+        inside = poles[~beyond & (poles.imag >= 0)]
+        least = ""
+        if inside.size:
+            z = -inside.real / np.maximum(np.abs(inside), 1e-300)
+            k = int(np.argmin(z))
+            least = f"; least damped within the band zeta {z[k]:.3g} at {abs(inside[k].imag) / (2 * np.pi):.4g} Hz"
         return "\n".join([
-            f"{self.rig_name}: linear plant at {self.speed_rpm:g} rpm, loop {self.loop}, {self.model} model, "
-            f"{self.n_states} states",
+            f"{self.rig_name}: linear plant at {self.speed_rpm:g} rpm, {self.n_states} states",
+            f"  {loop}",
+            f"  model: {model}",
             f"  inputs  ({len(self.input_names)}): {', '.join(self.input_names)}",
             f"  outputs ({len(self.output_names)}): {', '.join(self.output_names)}",
-            f"  poles: {unstable} unstable" + (" (the plant at this speed is unstable)" if unstable else "")])
+            f"  poles: {int(np.sum(grows))} unstable" + (" (the plant at this speed is unstable)" if np.any(grows)
+                                                          else "") + least,
+            f"  {int(np.sum(beyond))} of {poles.size} poles beyond the model's band ({self.band_hz:g} Hz), "
+            "marked in poles_beyond_band: the mesh's high shaft modes (lightly damped or undamped: a least "
+            "damping over every pole reads them), a reduced basis' static corrections, fast actuator and "
+            "filter poles" if np.any(beyond) else f"  every pole within the model's band "
+                                                                 f"({self.band_hz:g} Hz)"])
 
 
 def control_names(names) -> list:
@@ -169,8 +208,20 @@ def default_outputs(plant) -> list:
             *(f"{a}.force" for a in plant.actuator_names)]
 
 
+def default_band_hz(rig, speed_rpm: float) -> float:
+    """The model's band as ``rotorsim stability`` takes it: 10 x the top running speed (the rig's
+    sweep, Campbell or run-up range, else this speed), at least 1 kHz."""
+    top = abs(float(speed_rpm))
+    analysis = getattr(rig, "analysis", None) or {}
+    for name in ("sweep", "campbell", "runup"):
+        if "stop_rpm" in analysis.get(name, {}):
+            top = max(top, float(analysis[name]["stop_rpm"]))
+            break
+    return max(1000.0, 10 * top / 60)
+
+
 def linearize(rig, speed_rpm: float, inputs=None, outputs=None, extra_outputs=(), loop: str | None = None,
-              n_modes: int | None = None) -> LinearPlant:
+              n_modes: int | None = None, band_hz: float | None = None) -> LinearPlant:
     """The plant at ``speed_rpm`` as a state space with named inputs and outputs.
 
     ``inputs`` / ``outputs``: port names (:mod:`rotorsim.plant.ports`; inputs also
@@ -178,7 +229,9 @@ def linearize(rig, speed_rpm: float, inputs=None, outputs=None, extra_outputs=()
     the module docstring.  ``extra_outputs`` are added to the outputs (stations such as
     ``x=0.5:y``).  ``loop``: ``open``, ``closed`` or None (closed with a controller).  The
     full model up to 400 free DOFs, else (or with ``n_modes``) the reduced rotor of
-    :mod:`rotorsim.analysis.reduction`.
+    :mod:`rotorsim.analysis.reduction`, its error against the full model over the band
+    reported (:func:`rotorsim.analysis.plant_frd.reduction_error`).  ``band_hz``: the model's
+    band (default :func:`default_band_hz`); the export names the poles beyond it.
 
     Examples
     --------
@@ -191,6 +244,9 @@ def linearize(rig, speed_rpm: float, inputs=None, outputs=None, extra_outputs=()
         plant = plant.with_loop(loop)
     if not np.isfinite(speed_rpm):
         raise InputError([Problem("speed_rpm", speed_rpm, "a finite speed", "arguments")])
+    band = default_band_hz(rig, speed_rpm) if band_hz is None else float(band_hz)
+    if not (np.isfinite(band) and band > 0):
+        raise InputError([Problem("band_hz", band_hz, "a frequency > 0 Hz", "arguments")])
     budget.check_stability(plant, 1, n_modes, key_path="speed_rpm", source=plant.source)
     ins = _inputs(plant, inputs)
     outs = [*(default_outputs(plant) if outputs is None else outputs), *extra_outputs]
@@ -215,5 +271,9 @@ def linearize(rig, speed_rpm: float, inputs=None, outputs=None, extra_outputs=()
     if xc.stop > xc.start:
         states["controller.states"] = (int(xc.start), int(xc.stop))
     states = {k: v for k, v in states.items() if v[1] > v[0]}
-    return LinearPlant(float(speed_rpm), plant.loop, sys.A, sys.B, sys.C, sys.D, list(sys.input_names),
-                       list(sys.output_names), states, model, plant.name)
+    lin = LinearPlant(float(speed_rpm), plant.loop, sys.A, sys.B, sys.C, sys.D, list(sys.input_names),
+                      list(sys.output_names), states, model, plant.name, band)
+    if T is not None:
+        from .plant_frd import reduction_error
+        lin.reduction_error = reduction_error(lin, plant, band)
+    return lin
