@@ -195,3 +195,26 @@ def test_seeds_sample_every_lightly_damped_pole(offset):
     f = seed_frequencies([-sigma + 1j * w, -sigma - 1j * w, -1e3 + 1j * 10.0], 1.0, 1e4)
     expected = (w + sigma * np.array([-4, -2, -1, -0.5, 0, 0.5, 1, 2, 4])) / (2 * np.pi)
     assert np.allclose(f, expected, rtol=1e-14)          # the overdamped pole seeds nothing
+
+
+def test_a_sensitivity_peak_narrower_than_the_grid_is_refined():
+    """P control with a delay of a quarter period at the shaft's resonance: there L passes 0.8 from
+    -1 (|L| peaks at 0.8, arg L = -180 deg), a |S| peak of 5 only 1.4 % wide.  Against the closed
+    form |1 / (1 + G kp e^{-i w T} / (k - m w^2 + i c w))| on a dense grid and golden section."""
+    wn = np.sqrt(K_SHAFT / M_DISK)
+    kp, delay = 0.8 * C_DISK * wn / G, np.pi / (2 * wn)
+
+    def sens(w):
+        return np.abs(1 / (1 + G * kp * np.exp(-1j * w * delay) / (K_SHAFT - M_DISK * w ** 2 + 1j * C_DISK * w)))
+    w = np.linspace(0.95 * wn, 1.05 * wn, 200_001)
+    k = int(np.argmax(sens(w)))
+    from scipy.optimize import minimize_scalar
+    best = minimize_scalar(lambda v: -sens(v), bracket=(w[k - 1], w[k], w[k + 1]), tol=1e-12)
+    ref, ref_hz = -best.fun, best.x / (2 * np.pi)
+    grid = np.geomspace(1.0, 1.0e4, 401)
+    assert np.max(sens(2 * np.pi * grid)) < 0.9 * ref                # the grid alone under-reports it
+    res = rotorsim.margins(jeffcott(controller={"type": "pd", "kp": kp, "kd": 0.0}), [0.0], delay_s=delay)
+    lp = res.loops[0]
+    assert abs(lp.sensitivity_peak[0] / ref - 1) < 1e-8 and abs(lp.sensitivity_peak_hz[0] / ref_hz - 1) < 1e-5
+    assert abs(res.sensitivity_peak_mimo[0] / ref - 1) < 1e-8          # decoupled planes: the same peak
+    assert res.nyquist_counted[0] and res.closed_loop_unstable_poles[0] == 0

@@ -208,3 +208,15 @@ def crossovers(grid, n_curves, L_at) -> dict:
         for j in range(c.size):
             take_phase_crossover(res, c[j], gm[j], np.exp(xr[j]))
     return res
+
+
+def grid_maxima(g: Grid, values: np.ndarray, count: int) -> np.ndarray:
+    """Indices k of up to ``count`` largest interior local maxima of ``values`` on each curve of
+    ``g`` (both neighbours on the same curve)."""
+    v = np.asarray(values, float)
+    k = np.flatnonzero((g.curve[1:-1] == g.curve[:-2]) & (g.curve[1:-1] == g.curve[2:]) &
+                       (v[1:-1] >= v[:-2]) & (v[1:-1] >= v[2:])) + 1
+    order = np.lexsort((-v[k], g.curve[k]))
+    k = k[order]
+    rank = np.arange(k.size) - np.searchsorted(g.curve[k], g.curve[k], side="left")
+    return k[rank < count]

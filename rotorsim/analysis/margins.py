@@ -37,8 +37,8 @@ Frequencies: the log grid (default 1 Hz .. 10 kHz, 401 points), seeded with ever
 lightly damped pole of the open-loop plant and the controller and bisected until no pair
 of crossings can hide in an interval (:mod:`rotorsim.analysis.crossovers`); each crossing
 refined by a root search on the plant's exact frequency response, each peak (the three
-largest local maxima of each curve on the log grid) by a golden-section search
-(:mod:`rotorsim.analysis.loop_search`).
+largest local maxima of each curve on the log grid and, for ``|S_i|``, on the refined grid)
+by a golden-section search (:mod:`rotorsim.analysis.loop_search`).
 """
 from __future__ import annotations
 
@@ -51,7 +51,7 @@ from ..errors import InputError, Problem
 from ..plant import as_plant
 from ..plant.frequency import command_loop_gain
 from ..results_repr import short_repr
-from .crossovers import crossovers, refine_grid, seed_frequencies, take_phase_crossover, windings
+from .crossovers import crossovers, grid_maxima, refine_grid, seed_frequencies, take_phase_crossover, windings
 from .loop_search import local_maxima, refine_maxima
 from .margins_poles import controller_poles, plant_open_poles
 from .response import check_frequencies
@@ -229,7 +229,7 @@ class MarginsResult:
         head = (f"  Nyquist (P growing poles of each broken loop, up to {max(p)}; closed loop Z = P - N): "
                 if np.any(ok) else "  Nyquist: ")
         if not np.any(ok):
-            return head + "not counted (the band's top does not reach |L| << 1, or a turn is unresolved)"
+            return head + "not counted (L infinite at 0 Hz: a pole there; |L| not below 0.5 at the band's top; or a turn unresolved)"
         bad = ok & (z != 0)
         text = head + ("closed loop stable at every counted speed" if not np.any(bad) else
                        f"CLOSED LOOP UNSTABLE at {np.sum(bad)} speed(s) from {s[bad][0]:g} rpm (Z = "
@@ -380,8 +380,12 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     z = (p_i - n_i).reshape(ns, nl)
     counted = np.all((ok_i & ok_o).reshape(ns, nl), axis=1) & np.all(z == z[:, :1], axis=1)
     # peaks of |S_i| and of the largest singular value: refined around each grid maximum
+    # |S_i| also from the refined grid's maxima (it resolves every turn of 1 + L_i), and sigma_max
+    # there too (sigma_max >= |S_ii|: the MIMO peak is never below a loop's)
+    km = grid_maxima(grid, np.abs(1 / (1 + grid.L)), PEAK_CANDIDATES)
+    extra = (grid.curve[km], grid.x[km - 1], grid.x[km + 1], np.abs(1 / (1 + grid.L[km])), np.exp(grid.x[km]))
     peak, peak_hz = _peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
-                           loop_of, evaluate)
+                           loop_of, evaluate, extra)
     loops = []
     shape = (ns, nl)
     for l_, i in enumerate(driven):
@@ -405,12 +409,19 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
                          z[:, 0], counted)
 
 
-def _peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate):
-    """Largest refined peak (value, Hz) of each loop's |S_i| curve, then of each speed's sigma_max."""
+def _peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate, extra):
+    """Largest refined peak (value, Hz) of each loop's |S_i| curve, then of each speed's sigma_max;
+    ``extra`` = (loop curve, lo, hi, value, Hz) more loop candidates (from the refined grid),
+    each also a candidate of its speed's sigma_max."""
     nf, n_loop_curves = f.size, curves_S.shape[0]
     all_curves = np.vstack([curves_S, sigma])
     cand, kc = local_maxima(all_curves, PEAK_CANDIDATES)
     lo, hi = x[np.maximum(kc - 1, 0)], x[np.minimum(kc + 1, nf - 1)]
+    grid_v, grid_f = all_curves[cand, kc], f[kc]
+    ec, elo, ehi, ev, ef = extra
+    mimo_c = n_loop_curves + ec // (n_loop_curves // sigma.shape[0])
+    cand, lo, hi = np.r_[cand, ec, mimo_c], np.r_[lo, elo, elo], np.r_[hi, ehi, ehi]
+    grid_v, grid_f = np.r_[grid_v, ev, np.zeros(ec.size)], np.r_[grid_f, ef, ef]
 
     def peak_value(cc, xx):
         out = np.zeros(cc.size)
@@ -426,9 +437,8 @@ def _peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate):
         return out
 
     xp, vp = refine_maxima(peak_value, cand, lo, hi)
-    grid_v = all_curves[cand, kc]
     better = vp >= grid_v
-    vp, fp = np.where(better, vp, grid_v), np.where(better, np.exp(xp), f[kc])
+    vp, fp = np.where(better, vp, grid_v), np.where(better, np.exp(xp), grid_f)
     peak, peak_hz = np.full(all_curves.shape[0], -np.inf), np.zeros(all_curves.shape[0])
     for j in range(cand.size):           # the largest refined candidate of each curve
         if vp[j] > peak[cand[j]]:
