@@ -89,3 +89,42 @@ def refine_maxima(func, curves, lo, hi, n_iter: int = 26):
                         np.where(keep_left, fn, fd), np.where(keep_left, fc, fn))
     best_c = fc >= fd
     return np.where(best_c, c, d), np.where(best_c, fc, fd)
+
+
+def loop_peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate, extra, count: int = 3):
+    """Largest refined peak (value, Hz) of each loop's |S_i| curve, then of each speed's sigma_max;
+    ``extra`` = (loop curve, lo, hi, value, Hz) more loop candidates (from the refined grid),
+    each also a candidate of its speed's sigma_max.  Curves: ``curves_S`` (speed x loop, n_f) of
+    ``|S_i|`` and ``sigma`` (speed, n_f) on the log grid ``x = log f``; ``evaluate(spin, x) ->
+    (L, S, D)`` as :func:`rotorsim.analysis.margins.margins` solves them."""
+    nf, n_loop_curves = f.size, curves_S.shape[0]
+    all_curves = np.vstack([curves_S, sigma])
+    cand, kc = local_maxima(all_curves, count)
+    lo, hi = x[np.maximum(kc - 1, 0)], x[np.minimum(kc + 1, nf - 1)]
+    grid_v, grid_f = all_curves[cand, kc], f[kc]
+    ec, elo, ehi, ev, ef = extra
+    mimo_c = n_loop_curves + ec // (n_loop_curves // sigma.shape[0])
+    cand, lo, hi = np.r_[cand, ec, mimo_c], np.r_[lo, elo, elo], np.r_[hi, ehi, ehi]
+    grid_v, grid_f = np.r_[grid_v, ev, np.zeros(ec.size)], np.r_[grid_f, ef, ef]
+
+    def peak_value(cc, xx):
+        out = np.zeros(cc.size)
+        per_loop = cc < n_loop_curves
+        spin = np.where(per_loop, spin_of[np.minimum(cc, n_loop_curves - 1)],
+                        speeds[np.maximum(cc - n_loop_curves, 0)])
+        Lp, Sp, _ = evaluate(spin, xx)
+        ii = np.flatnonzero(per_loop)
+        out[ii] = np.abs(1.0 / (1.0 + Lp[ii, loop_of[cc[ii]]]))
+        jj = np.flatnonzero(~per_loop)
+        if jj.size:
+            out[jj] = np.linalg.svd(Sp[jj], compute_uv=False)[:, 0]
+        return out
+
+    xp, vp = refine_maxima(peak_value, cand, lo, hi)
+    better = vp >= grid_v
+    vp, fp = np.where(better, vp, grid_v), np.where(better, np.exp(xp), grid_f)
+    peak, peak_hz = np.full(all_curves.shape[0], -np.inf), np.zeros(all_curves.shape[0])
+    for j in range(cand.size):           # the largest refined candidate of each curve
+        if vp[j] > peak[cand[j]]:
+            peak[cand[j]], peak_hz[cand[j]] = vp[j], fp[j]
+    return peak, peak_hz

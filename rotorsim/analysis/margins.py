@@ -52,7 +52,7 @@ from ..plant import as_plant
 from ..plant.frequency import command_loop_gain
 from ..results_repr import short_repr
 from .crossovers import crossovers, grid_maxima, refine_grid, seed_frequencies, take_phase_crossover, windings
-from .loop_search import local_maxima, refine_maxima
+from .loop_search import loop_peaks
 from .margins_poles import controller_poles, plant_open_poles
 from .response import check_frequencies
 
@@ -384,8 +384,8 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     # there too (sigma_max >= |S_ii|: the MIMO peak is never below a loop's)
     km = grid_maxima(grid, np.abs(1 / (1 + grid.L)), PEAK_CANDIDATES)
     extra = (grid.curve[km], grid.x[km - 1], grid.x[km + 1], np.abs(1 / (1 + grid.L[km])), np.exp(grid.x[km]))
-    peak, peak_hz = _peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
-                           loop_of, evaluate, extra)
+    peak, peak_hz = loop_peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
+                               loop_of, evaluate, extra, PEAK_CANDIDATES)
     loops = []
     shape = (ns, nl)
     for l_, i in enumerate(driven):
@@ -407,40 +407,3 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
                                   "dynamic stiffness is not singular", plant.source)])
     return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name,
                          z[:, 0], counted)
-
-
-def _peaks(curves_S, sigma, x, f, speeds, spin_of, loop_of, evaluate, extra):
-    """Largest refined peak (value, Hz) of each loop's |S_i| curve, then of each speed's sigma_max;
-    ``extra`` = (loop curve, lo, hi, value, Hz) more loop candidates (from the refined grid),
-    each also a candidate of its speed's sigma_max."""
-    nf, n_loop_curves = f.size, curves_S.shape[0]
-    all_curves = np.vstack([curves_S, sigma])
-    cand, kc = local_maxima(all_curves, PEAK_CANDIDATES)
-    lo, hi = x[np.maximum(kc - 1, 0)], x[np.minimum(kc + 1, nf - 1)]
-    grid_v, grid_f = all_curves[cand, kc], f[kc]
-    ec, elo, ehi, ev, ef = extra
-    mimo_c = n_loop_curves + ec // (n_loop_curves // sigma.shape[0])
-    cand, lo, hi = np.r_[cand, ec, mimo_c], np.r_[lo, elo, elo], np.r_[hi, ehi, ehi]
-    grid_v, grid_f = np.r_[grid_v, ev, np.zeros(ec.size)], np.r_[grid_f, ef, ef]
-
-    def peak_value(cc, xx):
-        out = np.zeros(cc.size)
-        per_loop = cc < n_loop_curves
-        spin = np.where(per_loop, spin_of[np.minimum(cc, n_loop_curves - 1)],
-                        speeds[np.maximum(cc - n_loop_curves, 0)])
-        Lp, Sp, _ = evaluate(spin, xx)
-        ii = np.flatnonzero(per_loop)
-        out[ii] = np.abs(1.0 / (1.0 + Lp[ii, loop_of[cc[ii]]]))
-        jj = np.flatnonzero(~per_loop)
-        if jj.size:
-            out[jj] = np.linalg.svd(Sp[jj], compute_uv=False)[:, 0]
-        return out
-
-    xp, vp = refine_maxima(peak_value, cand, lo, hi)
-    better = vp >= grid_v
-    vp, fp = np.where(better, vp, grid_v), np.where(better, np.exp(xp), grid_f)
-    peak, peak_hz = np.full(all_curves.shape[0], -np.inf), np.zeros(all_curves.shape[0])
-    for j in range(cand.size):           # the largest refined candidate of each curve
-        if vp[j] > peak[cand[j]]:
-            peak[cand[j]], peak_hz[cand[j]] = vp[j], fp[j]
-    return peak, peak_hz
