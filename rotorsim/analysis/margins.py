@@ -133,6 +133,7 @@ class MarginsResult:
     rig_name: str = ""
     closed_loop_unstable_poles: np.ndarray = None     # Z = P - N per speed (int)
     nyquist_counted: np.ndarray = None                # per speed: the counts are resolved
+    detail_curves: list = None          # per loop (freq_hz, L) on the refined grid at the detail speed
 
     @property
     def zone_mimo(self) -> list:
@@ -402,8 +403,11 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
         detail = float(detail_speed_rpm)
         Ld, Sd, _ = evaluate(np.full(nf, detail), x)
         sd = np.linalg.svd(Sd, compute_uv=False)[:, 0]
+        kd = int(np.flatnonzero(speeds == detail)[0]) if np.any(speeds == detail) else None
+    curves = None if kd is None else [(np.exp(grid.x[grid.curve == kd * nl + l_]), grid.L[grid.curve == kd * nl + l_])
+                                      for l_ in range(nl)]
     if not np.all(np.isfinite(peak)):
         raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
                                   "dynamic stiffness is not singular", plant.source)])
     return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name,
-                         z[:, 0], counted)
+                         z[:, 0], counted, curves)

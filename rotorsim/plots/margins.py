@@ -23,7 +23,13 @@ def _over_speed(ax, result, attr, label):
 def plot_margins(result):
     fig, axes = new_figure(3, 2, figsize=(11, 9.5))
     (ax_gm, ax_ny), (ax_pm, ax_s), (ax_peak, ax_dm) = axes
-    _over_speed(ax_gm, result, "gain_margin_db", "gain margin (dB)")
+    _over_speed(ax_gm, result, "upper_gain_margin_db", "gain margin (dB; lower: dashed)")
+    for line, lp in zip(list(ax_gm.lines), result.loops):
+        v = np.asarray(lp.lower_gain_margin_db, float)
+        if np.any(np.isfinite(v)):
+            ax_gm.plot(result.speed_rpm, np.where(np.isfinite(v), v, np.nan), ".--", ms=3, lw=1.0,
+                       color=line.get_color())
+            ax_gm.axhline(0.0, color="0.5", lw=0.6)
     _over_speed(ax_pm, result, "phase_margin_deg", "phase margin (deg)")
     _over_speed(ax_dm, result, "delay_margin_s", "delay margin (s)")
     for ax in (ax_gm, ax_pm, ax_dm, ax_peak):
@@ -51,8 +57,10 @@ def plot_margins(result):
     ax_ny.plot(np.cos(t), np.sin(t), color="0.7", lw=0.8)
     ax_ny.plot([-1], [0], "r+", ms=10, mew=2)
     span = 1.5
-    for l_, lp in enumerate(result.loops):
-        L = result.detail_loop_gain[:, l_]
+    # the refined grid's points where the result has them (every resonance resolved), else the log grid
+    curves = result.detail_curves or [(result.freq_hz, result.detail_loop_gain[:, l_])
+                                      for l_ in range(len(result.loops))]
+    for (_, L), lp in zip(curves, result.loops):
         ax_ny.plot(L.real, L.imag, lw=1.0, label=lp.actuator)
         ax_ny.plot(L.real, -L.imag, lw=0.6, ls=":", color=ax_ny.lines[-1].get_color())
         span = max(span, 1.1 * float(np.max(np.abs(L))))
@@ -64,10 +72,9 @@ def plot_margins(result):
     ax_ny.set_ylabel("Im L")
     ax_ny.grid(alpha=0.3)
     ax_ny.set_title(f"Nyquist of each broken loop at {result.detail_speed_rpm:g} rpm", fontsize=9)
-    f = result.freq_hz
-    for l_, lp in enumerate(result.loops):
-        ax_s.semilogx(f, np.abs(1.0 / (1.0 + result.detail_loop_gain[:, l_])), lw=1.0, label=lp.actuator)
-    ax_s.semilogx(f, result.detail_sigma_max, "k-", lw=1.4, label="MIMO")
+    for (f_l, L), lp in zip(curves, result.loops):
+        ax_s.semilogx(f_l, np.abs(1.0 / (1.0 + L)), lw=1.0, label=lp.actuator)
+    ax_s.semilogx(result.freq_hz, result.detail_sigma_max, "k-", lw=1.4, label="MIMO")
     ax_s.set_ylim(0.0, max(5.5, 1.1 * float(np.max(result.detail_sigma_max))))
     for limit in (3.0, 4.0, 5.0):
         ax_s.axhline(limit, color="0.5", lw=0.6, ls="--")
