@@ -218,3 +218,20 @@ def test_a_sensitivity_peak_narrower_than_the_grid_is_refined():
     assert abs(lp.sensitivity_peak[0] / ref - 1) < 1e-8 and abs(lp.sensitivity_peak_hz[0] / ref_hz - 1) < 1e-5
     assert abs(res.sensitivity_peak_mimo[0] / ref - 1) < 1e-8          # decoupled planes: the same peak
     assert res.nyquist_counted[0] and res.closed_loop_unstable_poles[0] == 0
+
+
+def test_nyquist_count_equals_the_sampled_loops_growing_eigenvalues():
+    """nasa_lewis_avc sampled at 5 kHz with 0.3 ms of delay destabilizes its 437..470 Hz modes: the
+    Nyquist count Z = P - N from the frequency response equals the number of growing eigenvalues
+    of the exactly discretized closed loop (rotorsim/plant/digital.py, |z| > 1): 4 at 0 rpm (the
+    isotropic rotor's x and y pairs), 2 at 3000 rpm (one whirl of the split pair)."""
+    from rotorsim.analysis.stability import plant_growing
+    rig = rotorsim.load_rig("rigs/nasa_lewis_avc.yaml", overrides={"controller.sample_rate_hz": 5e3,
+                                                                   "controller.delay_s": 3e-4})
+    speeds = [0.0, 3000.0]
+    res = rotorsim.margins(rig, speeds)
+    plant = rotorsim.build(rig)
+    growing = [int(np.sum(plant_growing(plant, s)[1])) for s in speeds]
+    assert growing == [4, 2]
+    assert np.all(res.nyquist_counted) and res.closed_loop_unstable_poles.tolist() == growing
+    assert "CLOSED LOOP UNSTABLE" in res.summary()

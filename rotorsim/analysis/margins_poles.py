@@ -36,7 +36,7 @@ def controller_poles(ctrl, f_hi: float) -> tuple[np.ndarray, int]:
     (a sampled one's aliases up to ``f_hi`` Hz)."""
     if ctrl.sampled:
         T = ctrl.sample_period
-        z = np.linalg.eigvals(ctrl.discrete[0]) if ctrl.discrete[0].size else np.zeros(0, complex)
+        z = (np.linalg.eigvals(ctrl.discrete[0]) if ctrl.discrete[0].size else np.zeros(0)).astype(complex)
         z = z[np.abs(z) > 1e-12]
         s = np.log(z) / T
         n_grow = int(np.sum(growing(s)))
