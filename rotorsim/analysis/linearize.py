@@ -60,7 +60,11 @@ class LinearPlant:
         return np.abs(p) / (2 * np.pi) > self.band_hz
 
     def poles(self) -> np.ndarray:
-        return np.linalg.eigvals(self.A) if self.A.size else np.zeros(0, complex)
+        """Eigenvalues of ``A`` (computed once: the files, the JSON and the summary all list them)."""
+        key = self.A.tobytes()
+        if getattr(self, "_poles", (None,))[0] != key:
+            self._poles = (key, np.linalg.eigvals(self.A) if self.A.size else np.zeros(0, complex))
+        return self._poles[1]
 
     def response(self, freq_hz) -> np.ndarray:
         """``C (i w I - A)^-1 B + D``: (n_freq, n_outputs, n_inputs)."""

@@ -7,8 +7,9 @@ from .speeds import add_range_options, default_points, speed_range
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("margins", help="gain, phase and delay margins and sensitivity peaks (ISO 14839-3 "
-                                       "zones) of every control loop over speed")
+    p = sub.add_parser("margins", help="upper and lower gain, phase and delay margins, the Nyquist count and "
+                                       "sensitivity peaks (ISO 14839-3 zones) of every control loop, at one "
+                                       "speed or over speed")
     p.add_argument("rig", help="rig file (YAML)")
     add_set_option(p)
     add_range_options(p)
