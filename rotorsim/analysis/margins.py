@@ -371,7 +371,10 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0))
     res = crossovers(grid, n_curves, lambda c, xs: LD_at(c, xs)[0])
     # DC: a loop real and below -1 at 0 Hz (negative stiffness) crosses there
-    L0, D0 = LD_at(np.arange(n_curves), np.full(n_curves, -np.inf))
+    try:
+        L0, D0 = LD_at(np.arange(n_curves), np.full(n_curves, -np.inf))
+    except np.linalg.LinAlgError:     # singular at 0 Hz (a rigid-body mode): no DC crossing, no count
+        L0 = D0 = np.full(n_curves, np.nan + 0j)
     dc = np.isfinite(L0) & (np.abs(L0.imag) <= 1e-9 * np.abs(L0)) & (L0.real < 0)
     for c in np.flatnonzero(dc):
         take_phase_crossover(res, c, -20 * np.log10(abs(L0[c].real)), 0.0)
