@@ -235,3 +235,34 @@ def test_nyquist_count_equals_the_sampled_loops_growing_eigenvalues():
     assert growing == [4, 2]
     assert np.all(res.nyquist_counted) and res.closed_loop_unstable_poles.tolist() == growing
     assert "CLOSED LOOP UNSTABLE" in res.summary()
+
+
+def test_a_notch_filters_pair_of_crossovers_is_found():
+    """A 20 dB notch 2 Hz wide at 395 Hz where |L| is near 1 (PD on the Jeffcott): |L| dips below 1
+    and back within 1.4 % (392.43, 397.96 Hz), a crossing pair at the controller's lightly damped
+    zeros.  Against the closed form L = G (kp + kd s) N(s) / (m s^2 + c s + k), N the notch of
+    docs/control.md, every sign change of log|L| on a 2,000,001-point grid refined by brentq."""
+    kp, kd, f0, width, depth = 100.0, 0.5, 395.0, 2.0, 20.0
+    rig = jeffcott(controller={"type": "pd", "kp": kp, "kd": kd,
+                               "filters": [{"type": "notch", "freq_hz": f0, "width_hz": width, "depth_db": depth}]})
+    w0, zp = 2 * np.pi * f0, width / (2 * f0)
+    zz = zp * 10 ** (-depth / 20)
+
+    def L(f):
+        s = 2j * np.pi * np.asarray(f, float)
+        notch = (s ** 2 + 2 * zz * w0 * s + w0 ** 2) / (s ** 2 + 2 * zp * w0 * s + w0 ** 2)
+        return G * (kp + kd * s) * notch / (M_DISK * s ** 2 + C_DISK * s + K_SHAFT)
+    f = np.geomspace(1.0, 1.0e4, 2_000_001)
+    g = np.log(np.abs(L(f)))
+    gc = [brentq(lambda x: np.log(abs(L(x))), f[k], f[k + 1], xtol=1e-13)
+          for k in np.flatnonzero(np.sign(g[:-1]) != np.sign(g[1:]))]
+    assert len(gc) == 3 and 1.01 < gc[1] / gc[0] < 1.02
+    grid = np.geomspace(1.0, 1.0e4, 401)
+    assert not np.any((grid > gc[0]) & (grid < gc[1]))           # between two points of the default grid
+    pm = np.rad2deg(np.angle(-L(np.array(gc))))
+    lp = rotorsim.margins(rig, [0.0]).loops[0]
+    k = int(np.argmin(pm))
+    assert k in (0, 1) and abs(lp.phase_margin_deg[0] / pm[k] - 1) < 1e-8
+    assert abs(lp.gain_crossover_hz[0] / gc[k] - 1) < 1e-9
+    dm = np.mod(np.deg2rad(pm), 2 * np.pi) / (2 * np.pi * np.array(gc))
+    assert abs(lp.delay_margin_s[0] / np.min(dm) - 1) < 1e-8
