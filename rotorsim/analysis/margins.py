@@ -178,7 +178,9 @@ class MarginsResult:
                  for q in ("open_loop_unstable_poles", "encirclements")]
         cols.append("closed_loop_unstable_poles")
         data.append(np.where(self.nyquist_counted, self.closed_loop_unstable_poles, np.inf))
-        rows = [["" if not np.isfinite(v) else float(v) for v in r] for r in zip(*data)]
+        counts = [c.endswith(("_unstable_poles", "_encirclements")) for c in cols]
+        rows = [["" if not np.isfinite(v) else int(v) if n else float(v) for v, n in zip(r, counts)]
+                for r in zip(*data)]
         zones = [[lp.zone for lp in self.loops] + [self.zone_mimo]]
         cols += [f"{lp.actuator}_zone" for lp in self.loops] + ["mimo_zone"]
         for k, r in enumerate(rows):
