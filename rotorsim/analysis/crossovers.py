@@ -100,7 +100,7 @@ def _flags(g: Grid) -> np.ndarray:
     logl = np.log(np.abs(L)) + 1j * np.concatenate([[0.0], np.cumsum(step.imag)])
     dev = _deviation(logl, g.x, same)
     flag = (np.abs(step) > STEP_MAX) | (dev > LINEAR_TOL)
-    flag |= (np.abs(_turn(1 + g.L)) > TURN_MAX) | (np.abs(_turn(g.D)) > TURN_MAX)
+    flag |= np.abs(_turn(1 + g.L)) > TURN_MAX
     gain = np.log(np.abs(L))
     sin = L.imag / np.abs(L)
     left = (L.real[:-1] < 0) & (L.real[1:] < 0)
@@ -108,11 +108,12 @@ def _flags(g: Grid) -> np.ndarray:
         near = np.minimum(np.abs(y[:-1]), np.abs(y[1:])) < PAIR_FACTOR * _deviation(y, g.x, same)
         flag |= valid & (y[:-1] * y[1:] > 0) & near
     width = np.diff(g.x) > X_TOL * np.maximum(np.abs(g.x[:-1]), 1.0)
-    finite = np.isfinite(g.L[:-1]) & np.isfinite(g.L[1:])
+    finite = np.isfinite(g.L[:-1]) & np.isfinite(g.L[1:]) & np.isfinite(g.D[:-1]) & np.isfinite(g.D[1:])
     # a zero of L on the axis (a hold's at the sampling rate) is never linear in log L; far below
-    # |L| = 1 nothing crosses and 1 + L, det(I + L_others) barely turn
+    # |L| = 1 nothing crosses and 1 + L barely turns (the other loops' det(I + L_others) still may)
     small = (np.abs(L[:-1]) < NEGLIGIBLE) & (np.abs(L[1:]) < NEGLIGIBLE)
-    return flag & same & width & finite & ~small
+    flag = (flag & ~small) | (np.abs(_turn(g.D)) > TURN_MAX)
+    return flag & same & width & finite
 
 
 def refine_grid(evaluate, curve, x, max_levels: int = MAX_LEVELS) -> Grid:
