@@ -19,8 +19,13 @@ crossovers 0.3 % apart, the smaller phase margin lost).  So the grid is built in
    it than four times that deviation, the one way a pair of crossings fits between them.
    An interval stops at a relative width of 1e-10 (a tangency, a double root), or where
    ``|L| < 1e-4`` at both ends (80 dB below any crossing of ``|L| = 1``).
-3. **Brackets.**  Every sign change on the refined grid brackets exactly the crossings the
-   caller refines (:func:`rotorsim.analysis.loop_search.refine_roots`).
+3. **Brackets.**  Every sign change on the refined grid brackets the crossings the caller
+   refines (:func:`rotorsim.analysis.loop_search.refine_roots`).
+
+Why that is enough: a single lightly damped pole or zero turns ``arg L`` by nearly 180 deg
+across its half-power band, so between two points whose ``log L`` differs by less than 0.5 it
+cannot hide; what can is a group whose turns cancel (a near pole-zero pair, two poles turning
+360 deg together) with no member among the seeds.
 
 Nyquist counts (:func:`windings`): with ``F(i w)`` real at ``w = 0`` and tending to 1 at the
 top of the band, its counterclockwise encirclements of 0 over ``-inf < w < inf`` are
