@@ -266,3 +266,34 @@ def test_a_notch_filters_pair_of_crossovers_is_found():
     assert abs(lp.gain_crossover_hz[0] / gc[k] - 1) < 1e-9
     dm = np.mod(np.deg2rad(pm), 2 * np.pi) / (2 * np.pi * np.array(gc))
     assert abs(lp.delay_margin_s[0] / np.min(dm) - 1) < 1e-8
+
+
+def test_a_pole_the_other_loop_creates_is_a_seed_and_its_crossover_pair_is_found():
+    """Two P loops on one plane (px -> ax, px -> ax2, gains 1 and g): with ax2's loop closed the
+    x plane is m s^2 + c s + k' (k' = k + G kp g: 2.25 k, 132.7 Hz, zeta 0.0048), a pole the
+    open-loop plant (88.5 Hz) does not have.  Broken at ax, L = G kp / (m s^2 + c s + k') peaks
+    at 1.2 there: two crossovers 0.6 % apart between two grid points, by hand."""
+    from rotorsim.analysis.margins_poles import cut_loop_poles
+    kprime = 2.25 * K_SHAFT
+    wp = np.sqrt(kprime / M_DISK)
+    kp = 1.2 * C_DISK * wp / G
+    g = (kprime - K_SHAFT) / (G * kp)
+    data = jeffcott_dict(controller={"type": "pd", "kp": kp, "kd": 0.0})
+    second = {**data["actuators"][0], "name": "ax2"}
+    data["actuators"].insert(1, second)
+    data["controller"]["loops"].insert(1, {"sensor": "px", "actuator": "ax2", "gain": g})
+    rig = rig_from_dict(data, source="<two loops>")
+    poles = cut_loop_poles(rotorsim.build(rig), 0.0, "ax")
+    ref = np.roots([M_DISK, C_DISK, kprime])
+    # the seed is L's own pole (the eigenvalues of the first-order loop carry the FE model's
+    # 1e-7: the seeds need only be near)
+    assert all(np.min(np.abs(poles - r)) < 1e-6 * abs(r) for r in ref)
+    w1, w2 = _quadratic_crossovers(kp, 0.0, k=kprime)
+    grid = np.geomspace(1.0, 1.0e4, 401)
+    assert not np.any((grid > w1 / (2 * np.pi)) & (grid < w2 / (2 * np.pi)))
+    pm = [180.0 - np.rad2deg(np.arctan2(C_DISK * w, kprime - M_DISK * w ** 2)) for w in (w1, w2)]
+    lp = rotorsim.margins(rig, [0.0]).loops[0]
+    assert lp.actuator == "ax"
+    k = int(np.argmin(pm))
+    assert abs(lp.phase_margin_deg[0] / pm[k] - 1) < 1e-9
+    assert abs(lp.gain_crossover_hz[0] / ((w1, w2)[k] / (2 * np.pi)) - 1) < 1e-9

@@ -7,7 +7,8 @@ between two grid points on the same side, and a grid read misses both (issue 18:
 crossovers 0.3 % apart, the smaller phase margin lost).  So the grid is built in three steps:
 
 1. **Seeds.**  The caller's log grid plus, for every lightly damped pole it knows of (the
-   open-loop plant's and the controller's, :func:`seed_frequencies`), its frequency and
+   open-loop plant's, the controller's and the broken loop's own, :func:`seed_frequencies`;
+   :mod:`rotorsim.analysis.margins_poles`), its frequency and
    its neighbours at 0.5, 1, 2 and 4 half-power half-widths ``|Re p|`` on either side: a
    resonance of any sharpness is sampled across its peak.
 2. **Bisection** (:func:`refine_grid`).  Each interval is halved while any of these holds:
@@ -25,7 +26,7 @@ crossovers 0.3 % apart, the smaller phase margin lost).  So the grid is built in
 Why that is enough: a single lightly damped pole or zero turns ``arg L`` by nearly 180 deg
 across its half-power band, so between two points whose ``log L`` differs by less than 0.5 it
 cannot hide; what can is a group whose turns cancel (a near pole-zero pair, two poles turning
-360 deg together) with no member among the seeds.
+360 deg together) none of whose poles is a seed.
 
 Nyquist counts (:func:`windings`): with ``F(i w)`` real at ``w = 0`` and tending to 1 at the
 top of the band, its counterclockwise encirclements of 0 over ``-inf < w < inf`` are

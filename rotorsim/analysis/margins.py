@@ -34,7 +34,7 @@ closed loop is stable; ``Z`` says whether it is (and ``rotorsim stability`` says
 eigenvalues).
 
 Frequencies: the log grid (default 1 Hz .. 10 kHz, 401 points), seeded with every
-lightly damped pole of the open-loop plant and the controller and bisected until no pair
+lightly damped pole of the open-loop plant, the controller and each broken loop, and bisected until no pair
 of crossings can hide in an interval (:mod:`rotorsim.analysis.crossovers`); each crossing
 refined by a root search on the plant's exact frequency response, each peak (the three
 largest local maxima of each curve on the log grid and, for ``|S_i|``, on the refined grid)
@@ -52,7 +52,7 @@ from ..plant import as_plant
 from ..plant.frequency import command_loop_gain
 from .crossovers import crossovers, grid_maxima, refine_grid, seed_frequencies, take_phase_crossover, windings
 from .loop_search import loop_peaks
-from .margins_poles import controller_poles, plant_open_poles
+from .margins_poles import controller_poles, cut_loop_poles, plant_open_poles
 from .margins_result import LoopMargins, MarginsResult, zone  # noqa: F401  (the public names live here too)
 from .response import check_frequencies
 
@@ -181,9 +181,14 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
         lam, p_open[j] = plant_open_poles(plant, spin)
         p_open[j] += ctrl_grow
         xs = np.union1d(x, np.log(seed_frequencies(np.r_[lam, ctrl_p], f[0], f[-1])))
+        own = {}                 # with several loops, each broken loop's own poles too (once per twin)
         for l_ in range(nl):
-            curve0.append(np.full(xs.size, j * nl + l_))
-            x0.append(xs)
+            twin = next((m for m in own if np.allclose(L[j, :, l_], L[j, :, m], rtol=1e-9, atol=0)), None)
+            if nl > 1 and twin is None:
+                own[l_] = seed_frequencies(cut_loop_poles(plant, spin, plant.actuators[driven[l_]].name), f[0], f[-1])
+            xl = np.union1d(xs, np.log(own[l_ if twin is None else twin])) if nl > 1 else xs
+            curve0.append(np.full(xl.size, j * nl + l_))
+            x0.append(xl)
     grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0))
     res = crossovers(grid, n_curves, lambda c, xs: LD_at(c, xs)[0])
     # DC: a loop real and below -1 at 0 Hz (negative stiffness) crosses there

@@ -8,7 +8,8 @@ generalized Nyquist criterion's ``P`` (Maciejowski, *Multivariable Feedback Desi
 1989, section 2.8): the closed loop has ``Z = P - N`` growing poles, ``N`` the
 counterclockwise encirclements of 0 by ``det(I + Lu(i w))``.  A sampled controller's poles
 are ``s = ln(z)/T`` with their aliases ``+ 2 pi k / T`` (its frequency response is periodic
-in ``w``), its growing ones ``|z| > 1``.
+in ``w``), its growing ones ``|z| > 1``.  With several loops, the poles of each broken loop
+``L_i`` (the others closed, :func:`cut_loop_poles`) seed its own search too.
 """
 from __future__ import annotations
 
@@ -45,3 +46,35 @@ def controller_poles(ctrl, f_hi: float) -> tuple[np.ndarray, int]:
     A = ctrl.core[0] if ctrl.core is not None else ctrl.A
     lam = np.linalg.eigvals(A) if A.size else np.zeros(0, complex)
     return lam, int(np.sum(growing(lam)))
+
+
+def cut_loop_poles(plant, speed_rpm: float, actuator: str) -> np.ndarray:
+    """The poles of the broken loop ``L_i``: every pole of the closed loop with ``actuator``'s
+    command held at zero (the controller's row for it cut, every other loop closed), by
+    eigenvalues; for a sampled controller those of the continuous loop it discretizes.  A delay
+    added by ``margins(delay_s=...)`` is not in them (it has no state space).  Seeds only: the
+    Nyquist count reads the frequency response."""
+    from dataclasses import replace
+
+    from .stability import plant_poles
+    ctrl = getattr(plant.controller, "ctrl", plant.controller)      # a margins delay wrapper's own
+    row = list(ctrl.outputs).index(actuator)
+
+    def cut(*mats):
+        out = [m.copy() for m in mats]
+        for m in out[2:]:               # C, D, E (or Cd, Dd): the command's row
+            m[row] = 0.0
+        return tuple(out)
+    kw = {"A": ctrl.A, "B": ctrl.B}
+    kw["C"], kw["D"], kw["E"] = cut(ctrl.A, ctrl.B, ctrl.C, ctrl.D, ctrl.E)[2:]
+    if ctrl.core is not None:
+        kw["core"] = cut(*ctrl.core)
+    if ctrl.discrete is not None:
+        kw["discrete"] = cut(*ctrl.discrete)
+    if ctrl.sampled:
+        # seeds for the fundamental-harmonic response: the continuous loop the sampled one
+        # discretizes (its s = ln(z)/T would fold the mesh's high modes into the band)
+        kw.update(sample_period=None, discrete=None, delay=0.0)
+    cut_plant = replace(plant, controller=replace(ctrl, **kw))
+    reduced = reduced_rotor(plant, 30) if plant.n_free > FULL_LIMIT else None
+    return plant_poles(cut_plant, float(speed_rpm), reduced)
