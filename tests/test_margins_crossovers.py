@@ -189,12 +189,12 @@ def test_cli_one_speed(tmp_path, capsys):
 
 @pytest.mark.parametrize("offset", [0.0, 0.37])
 def test_seeds_sample_every_lightly_damped_pole(offset):
-    """Each lightly damped pole puts its frequency and +-0.5, 1, 2, 4 half-power half-widths on the grid."""
+    """Each lightly damped pole puts its frequency and +-0.5, 1 half-power half-widths on the grid."""
     from rotorsim.analysis.crossovers import seed_frequencies
     w, sigma = 2 * np.pi * (100.0 + offset), 0.5
-    f = seed_frequencies([-sigma + 1j * w, -sigma - 1j * w, -1e3 + 1j * 10.0], 1.0, 1e4)
-    expected = (w + sigma * np.array([-4, -2, -1, -0.5, 0, 0.5, 1, 2, 4])) / (2 * np.pi)
-    assert np.allclose(f, expected, rtol=1e-14)          # the overdamped pole seeds nothing
+    f = seed_frequencies([-sigma + 1j * w, -sigma - 1j * w, -1e3 + 1j * 10.0, -0.2 * w + 1j * w], 1.0, 1e4)
+    expected = (w + sigma * np.array([-1, -0.5, 0, 0.5, 1])) / (2 * np.pi)
+    assert np.allclose(f, expected, rtol=1e-14)          # the better damped poles seed nothing
 
 
 def test_a_sensitivity_peak_narrower_than_the_grid_is_refined():

@@ -6,11 +6,11 @@ grid's spacing can carry two crossings of ``|L| = 1`` (or of the negative real a
 between two grid points on the same side, and a grid read misses both (issue 18: two gain
 crossovers 0.3 % apart, the smaller phase margin lost).  So the grid is built in three steps:
 
-1. **Seeds.**  The caller's log grid plus, for every lightly damped pole it knows of (the
+1. **Seeds.**  The caller's log grid plus, for every pole below 0.1 damping it knows of (the
    open-loop plant's, the controller's and the broken loop's own, :func:`seed_frequencies`;
-   :mod:`rotorsim.analysis.margins_poles`), its frequency and
-   its neighbours at 0.5, 1, 2 and 4 half-power half-widths ``|Re p|`` on either side: a
-   resonance of any sharpness is sampled across its peak.
+   :mod:`rotorsim.analysis.margins_poles`), its frequency and its neighbours at 0.5 and 1
+   half-power half-widths ``|Re p|`` on either side: a resonance of any sharpness is sampled
+   across its peak (a better damped one is wider than 10 % and the grid's 2.3 % steps see it).
 2. **Bisection** (:func:`refine_grid`).  Each interval is halved while any of these holds:
    ``log L`` changes by more than 0.5 across it; its deviation from the chord, estimated
    from the second divided difference at its ends as ``|(log L)''| h^2 / 8``, exceeds 0.01
@@ -41,8 +41,8 @@ import numpy as np
 
 from .loop_search import refine_roots
 
-LIGHT_DAMPING = 0.3                          # poles below this damping ratio seed the grid
-SEED_OFFSETS = (-4.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 4.0)   # half-power half-widths
+LIGHT_DAMPING = 0.1                          # poles below this damping ratio seed the grid
+SEED_OFFSETS = (-1.0, -0.5, 0.0, 0.5, 1.0)   # half-power half-widths
 STEP_MAX = 0.5                               # |change of log L| across one interval
 LINEAR_TOL = 0.01                            # deviation of log L from the chord
 TURN_MAX = np.pi / 4                         # turn of 1 + L or det(I + L_others) per interval

@@ -185,7 +185,10 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
         for l_ in range(nl):
             twin = next((m for m in own if np.allclose(L[j, :, l_], L[j, :, m], rtol=1e-9, atol=0)), None)
             if nl > 1 and twin is None:
-                own[l_] = seed_frequencies(cut_loop_poles(plant, spin, plant.actuators[driven[l_]].name), f[0], f[-1])
+                cut = cut_loop_poles(plant, spin, plant.actuators[driven[l_]].name)
+                # a mode the other loops leave where it was is seeded already
+                near = np.min(np.abs(cut[:, None] - lam[None, :]), axis=1, initial=np.inf) < 0.25 * np.abs(cut.real)
+                own[l_] = seed_frequencies(cut[~near], f[0], f[-1])
             xl = np.union1d(xs, np.log(own[l_ if twin is None else twin])) if nl > 1 else xs
             curve0.append(np.full(xl.size, j * nl + l_))
             x0.append(xl)

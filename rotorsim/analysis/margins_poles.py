@@ -76,5 +76,7 @@ def cut_loop_poles(plant, speed_rpm: float, actuator: str) -> np.ndarray:
         # discretizes (its s = ln(z)/T would fold the mesh's high modes into the band)
         kw.update(sample_period=None, discrete=None, delay=0.0)
     cut_plant = replace(plant, controller=replace(ctrl, **kw))
-    reduced = reduced_rotor(plant, 30) if plant.n_free > FULL_LIMIT else None
+    # seeds need only be near: the reduced rotor (30 modes, static corrections) unless it would
+    # hardly be smaller
+    reduced = reduced_rotor(plant, 30) if plant.n_free > 60 else None
     return plant_poles(cut_plant, float(speed_rpm), reduced)
