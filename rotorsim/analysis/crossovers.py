@@ -122,14 +122,17 @@ def _flags(g: Grid) -> np.ndarray:
     return flag & same & width & finite
 
 
-def refine_grid(evaluate, curve, x, max_levels: int = MAX_LEVELS) -> Grid:
+def refine_grid(evaluate, curve, x, max_levels: int = MAX_LEVELS, known=None) -> Grid:
     """Bisect every curve's grid until nothing in the module docstring's list holds.
 
     ``evaluate(curves, x) -> (L, D)`` at a batch of points (``x = log f``, one call per
-    level for every curve); ``curve``, ``x``: the starting points.
+    level for every curve); ``curve``, ``x``: the starting points to solve; ``known``:
+    ``(curve, x, L, D)`` of starting points solved already.
     """
     curve, x = np.asarray(curve, int), np.asarray(x, float)
-    L, D = evaluate(curve, x)
+    L, D = evaluate(curve, x) if curve.size else (np.zeros(0, complex), np.zeros(0, complex))
+    if known is not None:
+        curve, x, L, D = (np.concatenate([np.asarray(a), b]) for a, b in zip(known, (curve, x, L, D)))
     for _ in range(max_levels):
         order = np.lexsort((x, curve))
         curve, x, L, D = curve[order], x[order], L[order], D[order]

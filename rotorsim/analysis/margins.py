@@ -160,8 +160,8 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
         return L_[back], S_[back], D_[back]
 
     x = np.log(f)
-    L, S, _ = evaluate(np.repeat(speeds, nf), np.tile(x, ns))
-    L = L.reshape(ns, nf, nl)
+    L, S, D = evaluate(np.repeat(speeds, nf), np.tile(x, ns))
+    L, D = L.reshape(ns, nf, nl), D.reshape(ns, nf, nl)
     sigma = np.linalg.svd(S, compute_uv=False)[:, 0].reshape(ns, nf)
     if not (np.all(np.isfinite(L)) and np.all(np.isfinite(sigma))):
         raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
@@ -180,7 +180,7 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     for j, spin in enumerate(speeds):
         lam, p_open[j] = plant_open_poles(plant, spin)
         p_open[j] += ctrl_grow
-        xs = np.union1d(x, np.log(seed_frequencies(np.r_[lam, ctrl_p], f[0], f[-1])))
+        xs = np.log(seed_frequencies(np.r_[lam, ctrl_p], f[0], f[-1]))
         own = {}                 # with several loops, each broken loop's own poles too (once per twin)
         for l_ in range(nl):
             twin = next((m for m in own if np.allclose(L[j, :, l_], L[j, :, m], rtol=1e-9, atol=0)), None)
@@ -189,10 +189,13 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
                 # a mode the other loops leave where it was is seeded already
                 near = np.min(np.abs(cut[:, None] - lam[None, :]), axis=1, initial=np.inf) < 0.25 * np.abs(cut.real)
                 own[l_] = seed_frequencies(cut[~near], f[0], f[-1])
-            xl = np.union1d(xs, np.log(own[l_ if twin is None else twin])) if nl > 1 else xs
+            xl = np.setdiff1d(np.union1d(xs, np.log(own[l_ if twin is None else twin])) if nl > 1 else xs, x)
             curve0.append(np.full(xl.size, j * nl + l_))
             x0.append(xl)
-    grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0))
+    # the log grid's points are solved already; the seeds join them
+    base = (np.repeat(np.arange(n_curves), nf), np.tile(x, n_curves), np.moveaxis(L, 2, 1).reshape(-1),
+            np.moveaxis(D, 2, 1).reshape(-1))
+    grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0), known=base)
     res = crossovers(grid, n_curves, lambda c, xs: LD_at(c, xs)[0])
     # DC: a loop real and below -1 at 0 Hz (negative stiffness) crosses there
     try:
@@ -210,7 +213,7 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     # peaks of |S_i| and of the largest singular value: refined around each grid maximum
     # |S_i| also from the refined grid's maxima (it resolves every turn of 1 + L_i), and sigma_max
     # there too (sigma_max >= |S_ii|: the MIMO peak is never below a loop's)
-    km = grid_maxima(grid, np.abs(1 / (1 + grid.L)), PEAK_CANDIDATES)
+    km = grid_maxima(grid, np.abs(1 / (1 + grid.L)), 1)       # resolved there: the largest is the peak's
     extra = (grid.curve[km], grid.x[km - 1], grid.x[km + 1], np.abs(1 / (1 + grid.L[km])), np.exp(grid.x[km]))
     peak, peak_hz = loop_peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
                                loop_of, evaluate, extra, PEAK_CANDIDATES)

@@ -17,14 +17,19 @@ import numpy as np
 
 from ..plant.state_space import first_order
 from .growth import growing, judge
-from .stability import FULL_LIMIT, reduced_rotor, rotor_matrices
+from .stability import reduced_rotor, rotor_matrices
+
+REDUCE_ABOVE = 60          # free DOFs beyond which the poles come from the reduced rotor (30 modes)
 
 
 def plant_open_poles(plant, speed_rpm: float) -> tuple[np.ndarray, int]:
-    """``(poles, n_growing)`` of the open-loop plant at one speed (every command zero;
-    the reduced rotor of 30 modes beyond ``FULL_LIMIT`` free DOFs)."""
+    """``(poles, n_growing)`` of the open-loop plant at one speed (every command zero; the reduced
+    rotor of 30 modes and its static corrections beyond 60 free DOFs: one eigen solution per
+    speed of the full model would cost more than the frequency search, and a growing pole of
+    the open-loop plant (a negative stiffness, an actuator's) is a low one the reduction keeps;
+    its projections' round-off is counted by the growth rule)."""
     open_plant = plant.with_loop("open")
-    reduced = reduced_rotor(plant, 30) if plant.n_free > FULL_LIMIT else None
+    reduced = reduced_rotor(plant, 30) if plant.n_free > REDUCE_ABOVE else None
     (M, D, K), basis = rotor_matrices(open_plant, float(speed_rpm), reduced)
     A = first_order(open_plant, M, D, K, basis).A
     data_error = None if reduced is None else reduced.data_error(float(speed_rpm), A.shape[0])
@@ -76,7 +81,6 @@ def cut_loop_poles(plant, speed_rpm: float, actuator: str) -> np.ndarray:
         # discretizes (its s = ln(z)/T would fold the mesh's high modes into the band)
         kw.update(sample_period=None, discrete=None, delay=0.0)
     cut_plant = replace(plant, controller=replace(ctrl, **kw))
-    # seeds need only be near: the reduced rotor (30 modes, static corrections) unless it would
-    # hardly be smaller
-    reduced = reduced_rotor(plant, 30) if plant.n_free > 60 else None
+    # seeds need only be near
+    reduced = reduced_rotor(plant, 30) if plant.n_free > REDUCE_ABOVE else None
     return plant_poles(cut_plant, float(speed_rpm), reduced)
