@@ -22,17 +22,27 @@ the Schur complement; closing loop ``i`` too gives ``u_i = r_i / (1 + L_i)``, th
   (A below 3, B below 4, C below 5, D above); and for the whole controller the peak of
   the largest singular value of ``S``.
 
-Margins without a crossing are ``None`` (infinite).  They describe a loop whose closed
-loop is stable (``rotorsim stability`` says so; a margin does not).  Frequencies: a log
-grid (default 1 Hz .. 10 kHz, 401 points, 100 per decade, 2.3 % apart), every crossing refined by a
-local root search and every peak (the three largest local maxima of each curve on the
-grid) by a golden
-section search, both on the plant's exact frequency response (see
-:mod:`rotorsim.analysis.loop_search`).
+Gain margins: ``upper`` the smallest increase (dB > 0) and ``lower`` the smallest decrease
+(dB < 0) of the loop gain that puts ``L_i`` on -1, one for each side of the crossovers;
+an open-loop-unstable loop (negative stiffness: a magnetic bearing) crosses the negative
+real axis at 0 Hz, where ``L_i(0) < -1``, and has a lower margin there.  Margins without a
+crossing are ``None`` (infinite).  With them the Nyquist count: ``P``, the growing poles of
+``L_i`` (loop ``i`` cut, the others closed), ``N``, its counterclockwise encirclements of
+-1, and the closed loop's growing poles ``Z = P - N`` (0: stable), from the generalized
+Nyquist criterion (:mod:`rotorsim.analysis.margins_poles`).  Margins describe a loop whose
+closed loop is stable; ``Z`` says whether it is (and ``rotorsim stability`` says so by
+eigenvalues).
+
+Frequencies: the log grid (default 1 Hz .. 10 kHz, 401 points), seeded with every
+lightly damped pole of the open-loop plant, the controller and each broken loop, and bisected until no pair
+of crossings can hide in an interval (:mod:`rotorsim.analysis.crossovers`); each crossing
+refined by a root search on the plant's exact frequency response, each peak (the three
+largest local maxima of each curve on the log grid and, for ``|S_i|``, on the refined grid)
+by a golden-section search (:mod:`rotorsim.analysis.loop_search`).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
@@ -40,18 +50,14 @@ from .. import budget
 from ..errors import InputError, Problem
 from ..plant import as_plant
 from ..plant.frequency import command_loop_gain
-from ..results_repr import short_repr
-from .loop_search import local_maxima, refine_maxima, refine_roots, sign_changes
+from .crossovers import crossovers, grid_maxima, refine_grid, seed_frequencies, take_phase_crossover, windings
+from .loop_search import loop_peaks
+from .margins_poles import controller_poles, cut_loop_poles, plant_open_poles
+from .margins_result import LoopMargins, MarginsResult, zone  # noqa: F401  (the public names live here too)
 from .response import check_frequencies
 
-ZONE_LIMITS = ((3.0, "A"), (4.0, "B"), (5.0, "C"))     # ISO 14839-3 peak sensitivity; D above
 DEFAULT_GRID = (1.0, 1.0e4, 401)     # 100 per decade: 2.3 % apart
 PEAK_CANDIDATES = 3                  # local maxima of each curve refined
-
-
-def zone(peak: float) -> str:
-    """ISO 14839-3 zone of a peak sensitivity (A < 3, B < 4, C < 5, else D)."""
-    return next((z for limit, z in ZONE_LIMITS if peak < limit), "D")
 
 
 class _Delayed:
@@ -70,123 +76,13 @@ class _Delayed:
         return self.ctrl.response(s) * np.exp(-s * self.delay_s)[:, None, None]
 
 
-@dataclass
-class LoopMargins:
-    """One loop's margins over speed (arrays in speed order; NaN-free: no crossing is inf)."""
-
-    __repr__ = short_repr
-    actuator: str
-    gain_margin_db: np.ndarray
-    phase_margin_deg: np.ndarray
-    delay_margin_s: np.ndarray
-    gain_crossover_hz: np.ndarray       # of the phase margin
-    phase_crossover_hz: np.ndarray      # of the gain margin
-    sensitivity_peak: np.ndarray
-    sensitivity_peak_hz: np.ndarray
-
-    @property
-    def zone(self) -> list:
-        return [zone(p) for p in self.sensitivity_peak]
-
-
-def _finite(a) -> list:
-    """JSON: an infinite margin (no crossing) is null."""
-    return [float(v) if np.isfinite(v) else None for v in np.asarray(a, float)]
-
-
-@dataclass
-class MarginsResult:
-    __repr__ = short_repr
-    speed_rpm: np.ndarray
-    loops: list                         # LoopMargins per driven actuator
-    sensitivity_peak_mimo: np.ndarray
-    sensitivity_peak_mimo_hz: np.ndarray
-    freq_hz: np.ndarray                 # the grid
-    detail_speed_rpm: float             # where the frequency curves below are kept
-    detail_loop_gain: np.ndarray        # (n_freq, n_loops) L_i on the grid
-    detail_sigma_max: np.ndarray        # (n_freq,) largest singular value of S
-    undriven: list = field(default_factory=list)
-    delay_s: float = 0.0
-    rig_name: str = ""
-
-    @property
-    def zone_mimo(self) -> list:
-        return [zone(p) for p in self.sensitivity_peak_mimo]
-
-    def to_dict(self) -> dict:
-        return {"speed_rpm": self.speed_rpm.tolist(),
-                "loops": [{"actuator": lp.actuator, "gain_margin_db": _finite(lp.gain_margin_db),
-                           "phase_margin_deg": _finite(lp.phase_margin_deg),
-                           "delay_margin_s": _finite(lp.delay_margin_s),
-                           "sensitivity_peak": lp.sensitivity_peak.tolist(), "zone": lp.zone,
-                           "gain_crossover_hz": _finite(lp.gain_crossover_hz),
-                           "phase_crossover_hz": _finite(lp.phase_crossover_hz),
-                           "sensitivity_peak_hz": lp.sensitivity_peak_hz.tolist()} for lp in self.loops],
-                "sensitivity_peak_mimo": self.sensitivity_peak_mimo.tolist(), "zone_mimo": self.zone_mimo,
-                "sensitivity_peak_mimo_hz": self.sensitivity_peak_mimo_hz.tolist(),
-                "frequency_grid_hz": {"from": float(self.freq_hz[0]), "to": float(self.freq_hz[-1]),
-                                      "points": int(self.freq_hz.size), "spacing": "log"},
-                "undriven_actuators": list(self.undriven), "delay_s": self.delay_s}
-
-    def csv_table(self):
-        cols = ["speed_rpm"]
-        data = [self.speed_rpm]
-        for lp in self.loops:
-            for q in ("gain_margin_db", "phase_margin_deg", "delay_margin_s", "gain_crossover_hz",
-                      "phase_crossover_hz", "sensitivity_peak", "sensitivity_peak_hz"):
-                cols.append(f"{lp.actuator}_{q}")
-                data.append(getattr(lp, q))
-        cols += ["mimo_sensitivity_peak", "mimo_sensitivity_peak_hz"]
-        data += [self.sensitivity_peak_mimo, self.sensitivity_peak_mimo_hz]
-        rows = [["" if not np.isfinite(v) else float(v) for v in r] for r in zip(*data)]
-        zones = [[lp.zone for lp in self.loops] + [self.zone_mimo]]
-        cols += [f"{lp.actuator}_zone" for lp in self.loops] + ["mimo_zone"]
-        for k, r in enumerate(rows):
-            r.extend(z[k] for z in zones[0])
-        return cols, rows
-
-    def summary(self) -> str:
-        s = self.speed_rpm
-        lines = [f"{self.rig_name}: loop margins and sensitivity, {s[0]:g}..{s[-1]:g} rpm ({s.size} speeds), "
-                 f"loops broken at each actuator's command with the others closed"
-                 + (f", {self.delay_s:g} s added delay" if self.delay_s else "")]
-        for lp in self.loops:
-            def worst(a, low=True):
-                fin = np.isfinite(a)
-                if not np.any(fin):
-                    return None, None
-                k = int(np.flatnonzero(fin)[np.argmin(np.abs(a[fin]) if low else -a[fin])])
-                return a[k], s[k]
-            gm, gs = worst(lp.gain_margin_db)
-            pm, ps = worst(lp.phase_margin_deg)
-            dm, ds = worst(lp.delay_margin_s)
-            k = int(np.argmax(lp.sensitivity_peak))
-            text = [f"  {lp.actuator}: gain margin " + ("none (no phase crossover)" if gm is None else
-                                                        f"{gm:.2f} dB at {gs:g} rpm"),
-                    "phase margin " + ("none (no gain crossover)" if pm is None else f"{pm:.1f} deg at {ps:g} rpm"),
-                    "delay margin " + ("none" if dm is None else f"{dm:.3g} s at {ds:g} rpm"),
-                    f"peak |S| {lp.sensitivity_peak[k]:.3f} (zone {lp.zone[k]}) at "
-                    f"{lp.sensitivity_peak_hz[k]:.1f} Hz, {s[k]:g} rpm"]
-            lines.append("; ".join(text))
-        k = int(np.argmax(self.sensitivity_peak_mimo))
-        lines.append(f"  MIMO: peak largest singular value of S {self.sensitivity_peak_mimo[k]:.3f} (zone "
-                     f"{self.zone_mimo[k]}) at {self.sensitivity_peak_mimo_hz[k]:.1f} Hz, {s[k]:g} rpm "
-                     "(ISO 14839-3: A < 3, B < 4, C < 5, D above)")
-        if self.undriven:
-            lines.append(f"  not driven by the controller (no loop): {', '.join(self.undriven)}")
-        lines.append("  margins hold for a stable closed loop: check it with rotorsim stability")
-        return "\n".join(lines)
-
-    def plot(self):
-        from ..plots.margins import plot_margins
-        return plot_margins(self)
-
-
 def _loop_gains(Lu, driven):
-    """L_i (n_pts, n_driven) by the Schur complement and S = (I + Lu)^-1 on the driven commands."""
+    """L_i (n_pts, n_driven) by the Schur complement, S = (I + Lu)^-1 on the driven commands and
+    ``det(I + Lu_oo)`` of the other loops (n_pts, n_driven; 1 for a single loop)."""
     Ld = Lu[:, driven][:, :, driven]
     n = len(driven)
     out = np.zeros(Ld.shape[:2], complex)
+    dets = np.ones(Ld.shape[:2], complex)
     for i in range(n):
         o = [j for j in range(n) if j != i]
         out[:, i] = Ld[:, i, i]
@@ -194,19 +90,46 @@ def _loop_gains(Lu, driven):
             io, oi = Ld[:, i, o][:, None, :], Ld[:, o, i][:, :, None]
             oo = np.eye(n - 1)[None] + Ld[:, o][:, :, o]
             out[:, i] -= (io @ np.linalg.solve(oo, oi))[:, 0, 0]
+            dets[:, i] = np.linalg.det(oo)
     S = np.linalg.inv(np.eye(n)[None] + Ld)
-    return out, S
+    return out, S, dets
+
+
+def margins_estimate(plant, n_speeds: int, n_freq: int) -> budget.Estimate:
+    """The work of :func:`margins`: the grid, its seeds and bisections (counted as 400 more
+    frequencies per speed) and one eigen solution of the open-loop plant per speed."""
+    parts = [budget.sweep_estimate(plant, n_speeds * (n_freq + 400)), budget.stability_estimate(plant, n_speeds)]
+    return budget.Estimate(max(e.memory_bytes for e in parts), sum(e.seconds for e in parts),
+                           " + ".join(e.work for e in parts))
+
+
+def _check_args(plant, speeds_rpm, freq_hz, delay_s):
+    if plant.controller is None:
+        raise InputError([Problem("controller", None, "a rig with a controller (margins are of its loops)",
+                                  plant.source)])
+    if delay_s and not (np.isfinite(delay_s) and delay_s > 0):
+        raise InputError([Problem("delay_s", delay_s, "a finite delay >= 0 s", "arguments")])
+    speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
+    if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)):
+        raise InputError([Problem("speeds_rpm", speeds_rpm, "one or more finite speeds", "arguments")])
+    f = np.geomspace(*DEFAULT_GRID) if freq_hz is None else check_frequencies(freq_hz)
+    if f.size < 3 or np.any(f <= 0) or np.any(np.diff(f) <= 0):
+        raise InputError([Problem("freq_hz", f.tolist()[:3], "at least 3 increasing frequencies > 0 Hz",
+                                  "arguments")])
+    return speeds, f
 
 
 def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None, delay_s: float = 0.0,
             kernel: str = "numba") -> MarginsResult:
-    """Gain, phase and delay margins and sensitivity peaks of every loop at each speed.
+    """Gain, phase and delay margins, Nyquist counts and sensitivity peaks of every loop at each speed.
 
-    ``freq_hz``: the log grid that finds crossings and peaks (default 1 Hz .. 10 kHz, 401
-    points); every crossing and peak is then refined by local solves.  ``detail_speed_rpm``:
-    the speed whose Nyquist and sensitivity curves the result keeps (default: the speed of
-    the largest MIMO peak).  ``delay_s``: a pure delay added in every controller channel
-    (a design study, and the analytic test's delay).  The loop is always the closed one.
+    ``freq_hz``: the log grid the search starts from (default 1 Hz .. 10 kHz, 401
+    points), seeded and bisected so that no crossover is missed
+    (:mod:`rotorsim.analysis.crossovers`); every crossing and peak is then refined by
+    local solves.  ``detail_speed_rpm``: the speed whose Nyquist and sensitivity curves
+    the result keeps (default: the speed of the largest MIMO peak).  ``delay_s``: a pure
+    delay added in every controller channel (a design study, and the analytic test's
+    delay).  The loop is always the closed one.
 
     Examples
     --------
@@ -216,115 +139,105 @@ def margins(rig, speeds_rpm, freq_hz=None, detail_speed_rpm: float | None = None
     >>> res.loops[0].phase_margin_deg, res.zone_mimo                             # doctest: +SKIP
     """
     plant = as_plant(rig)
-    if plant.controller is None:
-        raise InputError([Problem("controller", None, "a rig with a controller (margins are of its loops)",
-                                  plant.source)])
+    speeds, f = _check_args(plant, speeds_rpm, freq_hz, delay_s)
     plant = plant.with_loop("closed")
     if delay_s:
-        if not (np.isfinite(delay_s) and delay_s > 0):
-            raise InputError([Problem("delay_s", delay_s, "a finite delay >= 0 s", "arguments")])
         plant = replace(plant, controller=_Delayed(plant.controller, delay_s))
-    speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
-    if speeds.ndim != 1 or speeds.size == 0 or not np.all(np.isfinite(speeds)):
-        raise InputError([Problem("speeds_rpm", speeds_rpm, "one or more finite speeds", "arguments")])
-    f = np.geomspace(*DEFAULT_GRID) if freq_hz is None else check_frequencies(freq_hz)
-    if f.size < 3 or np.any(f <= 0) or np.any(np.diff(f) <= 0):
-        raise InputError([Problem("freq_hz", f.tolist()[:3], "at least 3 increasing frequencies > 0 Hz",
-                                  "arguments")])
-    budget.check_sweep(plant, speeds.size * (f.size + 200), key_path="speeds_rpm", source=plant.source)
+    budget.require(margins_estimate(plant, speeds.size, f.size), "speeds_rpm", speeds.size, plant.source)
     ctrl_rows = {plant.index_of("actuator", a) for a in plant.controller.outputs}
     driven = [i for i in range(len(plant.actuators)) if i in ctrl_rows]
     undriven = [a.name for i, a in enumerate(plant.actuators) if i not in ctrl_rows]
     ns, nf, nl = speeds.size, f.size, len(driven)
 
     def evaluate(spin, x):
-        """(L, S) at points (spin rpm, log f); a point asked for twice (loops of equal
-        brackets, as symmetric loops have) is solved once."""
+        """(L, S, det(I + L_others)) at points (spin rpm, log f; -inf: 0 Hz); a point asked
+        for twice (loops of equal brackets, as symmetric loops have) is solved once."""
         pts, back = np.unique(np.c_[spin, x], axis=0, return_inverse=True)
-        L_, S_ = _loop_gains(command_loop_gain(plant, pts[:, 0], 2 * np.pi * np.exp(pts[:, 1]), kernel), driven)
+        with np.errstate(all="ignore"):
+            Lu = command_loop_gain(plant, pts[:, 0], 2 * np.pi * np.exp(pts[:, 1]), kernel)
+            L_, S_, D_ = _loop_gains(Lu, driven)
         back = back.reshape(-1)
-        return L_[back], S_[back]
+        return L_[back], S_[back], D_[back]
 
-    L, S = evaluate(np.repeat(speeds, nf), np.tile(np.log(f), ns))
-    L = L.reshape(ns, nf, nl)
-    sigma = np.linalg.svd(S, compute_uv=False)[:, 0].reshape(ns, nf)
-    sens = np.abs(1.0 / (1.0 + L))
     x = np.log(f)
-    res = {k: np.full((ns, nl), np.inf) for k in ("gm", "pm", "dm", "wgc", "wpc")}
-    # curves: (speed, loop) pairs flattened; c -> (c // nl, c % nl)
-    curves_L = np.moveaxis(L, 2, 1).reshape(ns * nl, nf)
-    spin_of = np.repeat(speeds, nl)
-    loop_of = np.tile(np.arange(nl), ns)
+    L, S, D = evaluate(np.repeat(speeds, nf), np.tile(x, ns))
+    L, D = L.reshape(ns, nf, nl), D.reshape(ns, nf, nl)
+    sigma = np.linalg.svd(S, compute_uv=False)[:, 0].reshape(ns, nf)
+    if not (np.all(np.isfinite(L)) and np.all(np.isfinite(sigma))):
+        raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
+                                  "dynamic stiffness is not singular", plant.source)])
+    sens = np.abs(1.0 / (1.0 + L))
+    spin_of, loop_of = np.repeat(speeds, nl), np.tile(np.arange(nl), ns)
+    n_curves = ns * nl
 
-    def L_at(c, xs):
-        return evaluate(spin_of[c], xs)[0][np.arange(c.size), loop_of[c]]
+    def LD_at(c, xs):
+        L_, _, D_ = evaluate(spin_of[c], xs)
+        return L_[np.arange(c.size), loop_of[c]], D_[np.arange(c.size), loop_of[c]]
 
-    # gain crossovers: log|L| = 0
-    g = np.log(np.maximum(np.abs(curves_L), 1e-300))
-    c, k = sign_changes(g, np.abs(curves_L) > 0)
-    if c.size:
-        xr = refine_roots(lambda cc, xx: np.log(np.abs(L_at(cc, xx))), c, x[k], x[k + 1], g[c, k], g[c, k + 1])
-        Lr = L_at(c, xr)
-        pm = np.rad2deg(np.angle(-Lr))                # 180 + arg L in (-180, 180]
-        w = 2 * np.pi * np.exp(xr)
-        dm = np.mod(np.angle(-Lr), 2 * np.pi) / w
-        for j in range(c.size):
-            s_, l_ = divmod(int(c[j]), nl)
-            if pm[j] < res["pm"][s_, l_] or not np.isfinite(res["pm"][s_, l_]):
-                res["pm"][s_, l_], res["wgc"][s_, l_] = pm[j], np.exp(xr[j])
-            res["dm"][s_, l_] = min(res["dm"][s_, l_], dm[j])
-    # phase crossovers: Im L = 0 with Re L < 0 (sin of the angle: smooth and scale-free)
-    h = curves_L.imag / np.maximum(np.abs(curves_L), 1e-300)
-    c, k = sign_changes(h, curves_L.real < 0)
-    if c.size:
-        xr = refine_roots(lambda cc, xx: (lambda v: v.imag / np.abs(v))(L_at(cc, xx)), c, x[k], x[k + 1],
-                          h[c, k], h[c, k + 1])
-        gm = -20 * np.log10(np.abs(L_at(c, xr)))
-        for j in range(c.size):
-            s_, l_ = divmod(int(c[j]), nl)
-            if abs(gm[j]) < abs(res["gm"][s_, l_]):
-                res["gm"][s_, l_], res["wpc"][s_, l_] = gm[j], np.exp(xr[j])
+    # seeds: every lightly damped pole of the open-loop plant and the controller, per speed
+    ctrl_p, ctrl_grow = controller_poles(plant.controller.ctrl if delay_s else plant.controller, f[-1])
+    curve0, x0, p_open = [], [], np.zeros(ns, int)
+    for j, spin in enumerate(speeds):
+        lam, p_open[j] = plant_open_poles(plant, spin)
+        p_open[j] += ctrl_grow
+        xs = np.log(seed_frequencies(np.r_[lam, ctrl_p], f[0], f[-1]))
+        own = {}                 # with several loops, each broken loop's own poles too (once per twin)
+        for l_ in range(nl):
+            twin = next((m for m in own if np.allclose(L[j, :, l_], L[j, :, m], rtol=1e-9, atol=0)), None)
+            if nl > 1 and twin is None:
+                cut = cut_loop_poles(plant, spin, plant.actuators[driven[l_]].name)
+                # a mode the other loops leave where it was is seeded already
+                near = np.min(np.abs(cut[:, None] - lam[None, :]), axis=1, initial=np.inf) < 0.25 * np.abs(cut.real)
+                own[l_] = seed_frequencies(cut[~near], f[0], f[-1])
+            xl = np.setdiff1d(np.union1d(xs, np.log(own[l_ if twin is None else twin])) if nl > 1 else xs, x)
+            curve0.append(np.full(xl.size, j * nl + l_))
+            x0.append(xl)
+    # the log grid's points are solved already; the seeds join them
+    base = (np.repeat(np.arange(n_curves), nf), np.tile(x, n_curves), np.moveaxis(L, 2, 1).reshape(-1),
+            np.moveaxis(D, 2, 1).reshape(-1))
+    grid = refine_grid(LD_at, np.concatenate(curve0), np.concatenate(x0), known=base)
+    res = crossovers(grid, n_curves, lambda c, xs: LD_at(c, xs)[0])
+    # DC: a loop real and below -1 at 0 Hz (negative stiffness) crosses there
+    try:
+        L0, D0 = LD_at(np.arange(n_curves), np.full(n_curves, -np.inf))
+    except np.linalg.LinAlgError:     # singular at 0 Hz (a rigid-body mode): no DC crossing, no count
+        L0 = D0 = np.full(n_curves, np.nan + 0j)
+    dc = np.isfinite(L0) & (np.abs(L0.imag) <= 1e-9 * np.abs(L0)) & (L0.real < 0)
+    for c in np.flatnonzero(dc):
+        take_phase_crossover(res, c, -20 * np.log10(abs(L0[c].real)), 0.0)
+    n_i, ok_i = windings(grid, n_curves, 1 + L0, 1 + grid.L)
+    n_o, ok_o = windings(grid, n_curves, D0, grid.D)
+    p_i = np.repeat(p_open, nl) - n_o                  # growing poles of the others' closed loop
+    z = (p_i - n_i).reshape(ns, nl)
+    counted = np.all((ok_i & ok_o).reshape(ns, nl), axis=1) & np.all(z == z[:, :1], axis=1)
     # peaks of |S_i| and of the largest singular value: refined around each grid maximum
-    curves_S = np.moveaxis(sens, 2, 1).reshape(ns * nl, nf)
-    all_curves = np.vstack([curves_S, sigma])                  # loops, then one MIMO curve per speed
-    cand, kc = local_maxima(all_curves, PEAK_CANDIDATES)
-    lo, hi = x[np.maximum(kc - 1, 0)], x[np.minimum(kc + 1, nf - 1)]
-
-    def peak_value(cc, xx):
-        out = np.zeros(cc.size)
-        per_loop = cc < ns * nl
-        spin = np.where(per_loop, spin_of[np.minimum(cc, ns * nl - 1)], speeds[np.maximum(cc - ns * nl, 0)])
-        Lp, Sp = evaluate(spin, xx)
-        ii = np.flatnonzero(per_loop)
-        out[ii] = np.abs(1.0 / (1.0 + Lp[ii, loop_of[cc[ii]]]))
-        jj = np.flatnonzero(~per_loop)
-        if jj.size:
-            out[jj] = np.linalg.svd(Sp[jj], compute_uv=False)[:, 0]
-        return out
-
-    xp, vp = refine_maxima(peak_value, cand, lo, hi)
-    grid_v = all_curves[cand, kc]
-    better = vp >= grid_v
-    vp, fp = np.where(better, vp, grid_v), np.where(better, np.exp(xp), f[kc])
-    peak, peak_hz = np.full(all_curves.shape[0], -np.inf), np.zeros(all_curves.shape[0])
-    for j in range(cand.size):           # the largest refined candidate of each curve
-        if vp[j] > peak[cand[j]]:
-            peak[cand[j]], peak_hz[cand[j]] = vp[j], fp[j]
+    # |S_i| also from the refined grid's maxima (it resolves every turn of 1 + L_i), and sigma_max
+    # there too (sigma_max >= |S_ii|: the MIMO peak is never below a loop's)
+    km = grid_maxima(grid, np.abs(1 / (1 + grid.L)), 1)       # resolved there: the largest is the peak's
+    extra = (grid.curve[km], grid.x[km - 1], grid.x[km + 1], np.abs(1 / (1 + grid.L[km])), np.exp(grid.x[km]))
+    peak, peak_hz = loop_peaks(np.moveaxis(sens, 2, 1).reshape(n_curves, nf), sigma, x, f, speeds, spin_of,
+                               loop_of, evaluate, extra, PEAK_CANDIDATES)
     loops = []
+    shape = (ns, nl)
     for l_, i in enumerate(driven):
-        sl = slice(None), l_
-        loops.append(LoopMargins(plant.actuators[i].name, res["gm"][sl], res["pm"][sl], res["dm"][sl],
-                                 res["wgc"][sl], res["wpc"][sl], peak[:ns * nl].reshape(ns, nl)[sl],
-                                 peak_hz[:ns * nl].reshape(ns, nl)[sl]))
-    mimo, mimo_hz = peak[ns * nl:], peak_hz[ns * nl:]
+        col = {k: v.reshape(shape)[:, l_] for k, v in res.items()}
+        loops.append(LoopMargins(plant.actuators[i].name, col["gm"], col["pm"], col["dm"], col["wgc"], col["wpc"],
+                                 peak[:n_curves].reshape(shape)[:, l_], peak_hz[:n_curves].reshape(shape)[:, l_],
+                                 col["gm_up"], col["gm_lo"], col["wpc_up"], col["wpc_lo"],
+                                 p_i.reshape(shape)[:, l_], n_i.reshape(shape)[:, l_]))
+    mimo, mimo_hz = peak[n_curves:], peak_hz[n_curves:]
     if detail_speed_rpm is None:
         kd = int(np.argmax(mimo))
         detail, Ld, sd = float(speeds[kd]), L[kd], sigma[kd]
     else:
         detail = float(detail_speed_rpm)
-        Ld, Sd = evaluate(np.full(nf, detail), x)
+        Ld, Sd, _ = evaluate(np.full(nf, detail), x)
         sd = np.linalg.svd(Sd, compute_uv=False)[:, 0]
-    if not (np.all(np.isfinite(L)) and np.all(np.isfinite(peak))):
+        kd = int(np.flatnonzero(speeds == detail)[0]) if np.any(speeds == detail) else None
+    curves = None if kd is None else [(np.exp(grid.x[grid.curve == kd * nl + l_]), grid.L[grid.curve == kd * nl + l_])
+                                      for l_ in range(nl)]
+    if not np.all(np.isfinite(peak)):
         raise InputError([Problem("speeds_rpm", speeds.tolist()[:3], "speeds and frequencies where the plant's "
                                   "dynamic stiffness is not singular", plant.source)])
-    return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name)
+    return MarginsResult(speeds, loops, mimo, mimo_hz, f, detail, Ld, sd, undriven, float(delay_s), plant.name,
+                         z[:, 0], counted, curves)

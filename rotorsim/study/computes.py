@@ -194,9 +194,9 @@ def _margins(plant, p, judged):
 
 
 def _margins_estimate(plant, p):
-    # as rotorsim.margins checks itself: the grid and its refinements
+    from ..analysis.margins import margins_estimate    # the one rotorsim.margins checks itself
     n = 1 if p["speed_rpm"] is not None else p["points"]
-    return budget.sweep_estimate(plant, n * (p["freq_points"] + 200))
+    return margins_estimate(plant, n, p["freq_points"])
 
 
 def _margins_entry(ck, entry: dict, path: str) -> dict | None:
