@@ -38,6 +38,10 @@ the slew: the coil at ``i0`` has ``V_s - R i0`` left to change its current, so `
 ``R i0 + I sqrt(R^2 + w^2 L^2) <= V_s``, so the capacity current is available up to the
 power bandwidth ``w_p = sqrt(((V_s - R i0) / ic_max)^2 - R^2) / L``.  These limits are
 reported (``rotorsim actuator``, ``rotorsim check``); no analysis enforces them yet.
+
+``clearance_m`` (optional): the radial clearance ``Cmin`` of the auxiliary (touchdown)
+bearing beside this AMB, below the gap ``g0``; sweeps grade the orbit there against it by
+ISO 14839-2 (:mod:`rotorsim.analysis.amb_zones`).
 """
 from __future__ import annotations
 
@@ -53,7 +57,7 @@ from .params import ParamChecker
 MU0 = 4.0e-7 * math.pi      # H/m, the value ROSS and Schweitzer & Maslen use
 CONSTANT_KEYS = ("ki", "ks")
 GEOMETRY_KEYS = ("gap", "bias_current", "pole_area", "turns", "pole_angle_deg")
-OTHER_KEYS = ("amplifier", "coil", "current_limit_a")
+OTHER_KEYS = ("amplifier", "coil", "current_limit_a", "clearance_m")
 AMPLIFIER_KEYS = ("gain", "bandwidth_hz")
 COIL_KEYS = ("inductance_h", "resistance_ohm", "supply_voltage_v")
 
@@ -82,8 +86,9 @@ class MagneticBearing(Actuator):
     def __init__(self, ki: float, ks: float, amplifier_gain: float = 1.0,
                  bandwidth_hz: float | None = None, bias_current: float | None = None,
                  current_limit: float | None = None, coil: Mapping | None = None,
-                 geometry: Mapping | None = None):
+                 geometry: Mapping | None = None, clearance: float | None = None):
         self.ki, self.ks = ki, ks
+        self.clearance = clearance      # m: the auxiliary (touchdown) bearing's radial clearance
         self.amplifier_gain, self.bandwidth_hz = amplifier_gain, bandwidth_hz
         self.bias_current, self.current_limit = bias_current, current_limit
         self.coil = dict(coil) if coil else None
@@ -99,6 +104,7 @@ class MagneticBearing(Actuator):
         amp_gain, bandwidth = _amplifier(ck)
         i_max = ck.number("current_limit_a", gt=0.0, default=None)
         coil = _coil(ck)
+        clearance = _clearance(ck, geometry)
         _needs_bias(ck, i0, given and "bias_current" not in p)
         if i0 is not None and i_max is not None and not i0 < i_max:
             ck.add("current_limit_a", p["current_limit_a"],
@@ -109,7 +115,7 @@ class MagneticBearing(Actuator):
                    f"a supply voltage above R i0 = {coil['resistance_ohm'] * i0:g} V, or the"
                    " coil cannot even hold its bias current")
         ck.done()
-        return cls(ki, ks, amp_gain, bandwidth, i0, i_max, coil, geometry)
+        return cls(ki, ks, amp_gain, bandwidth, i0, i_max, coil, geometry, clearance)
 
     # -- the linear model ------------------------------------------------------------
     @property
@@ -212,6 +218,18 @@ def _coil(ck: ParamChecker):
            "resistance_ohm": ck.number("resistance_ohm", spec, "coil", ge=0.0),
            "supply_voltage_v": ck.number("supply_voltage_v", spec, "coil", gt=0.0)}
     return None if None in out.values() else out
+
+
+def _clearance(ck: ParamChecker, geometry):
+    """``clearance_m``: the auxiliary bearing's radial clearance, below the air gap g0 (the
+    touchdown bearing catches the rotor before it reaches the magnets), or None."""
+    c = ck.number("clearance_m", gt=0.0, default=None)
+    if c is not None and geometry and geometry["gap"] is not None and not c < geometry["gap"]:
+        ck.add("clearance_m", ck.params["clearance_m"],
+               f"an auxiliary bearing clearance below the air gap {geometry['gap']:g} m (the"
+               " touchdown bearing must catch the rotor before it reaches the magnets)")
+        return None
+    return c
 
 
 def _needs_bias(ck: ParamChecker, i0, constants_without_bias: bool) -> None:

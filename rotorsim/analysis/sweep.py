@@ -24,7 +24,7 @@ from ..plant import as_plant
 from ..plant.frequency import solve
 from ..plant.stations import Probe, shaft_probe
 from ..results_repr import short_repr
-from . import drive_limits
+from . import amb_zones, drive_limits
 from .bearing_forces import bearing_dofs, transmitted_forces
 from .peaks import UNDAMPED, Curves, curve_peaks, damped_criticals, half_power, narrow_peaks, refine_peaks, seed_speeds
 
@@ -153,6 +153,7 @@ class ClosedLoopSweepResult(SweepResult):
     actuator_names: tuple = ()
     commands: np.ndarray | None = None     # (n_speeds, n_actuators) complex
     drive: list = field(default_factory=list)   # drive_limits.steady_drive: command, stroke, current needs
+    displacement_zones: list = field(default_factory=list)   # amb_zones.StationZone: ISO 14839-2
 
     @property
     def avc_label(self) -> str:
@@ -165,10 +166,13 @@ class ClosedLoopSweepResult(SweepResult):
             d["commands"] = [{"actuator": a, "amplitude_v": np.abs(c).tolist()}
                              for a, c in zip(self.actuator_names, self.commands.T)]
         d["drive"] = self.drive
+        if self.displacement_zones:
+            d["iso14839_2_zones"] = [z.to_dict() for z in self.displacement_zones]
         return d
 
     def summary(self) -> str:
-        return "\n".join([super().summary(), *drive_limits.steady_summary(self.drive)])
+        return "\n".join([super().summary(), *drive_limits.steady_summary(self.drive),
+                          *(z.summary() for z in self.displacement_zones)])
 
 
 def response_probes(plant, at=()) -> list[Probe]:
@@ -305,7 +309,8 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
         warnings.warn(f"commands reach {np.nanmax(np.abs(cmd)):.3g} V, above the command_limit "
                       f"{limit:g} V: the steady state is linear and does not saturate", RuntimeWarning)
     return ClosedLoopSweepResult(**common, avc=plant.closed, actuator_names=plant.actuator_names,
-                                 commands=cmd, drive=drive_limits.steady_drive(plant, s_all, cmd, motion))
+                                 commands=cmd, drive=drive_limits.steady_drive(plant, s_all, cmd, motion),
+                                 displacement_zones=amb_zones.displacement_zones(plant, s_all, nx, ny))
 
 
 def _curve_values(node_x, node_y, readings):
