@@ -119,17 +119,40 @@ def reference(rs) -> dict:
     }
 
 
-def timing(rs, n_speeds: int, runs: int) -> dict:
-    """Wall time of building the rotor and of its unbalance response at ``n_speeds`` speeds."""
+def speed_grid(n_speeds: int) -> list:
+    """``n_speeds`` speeds 0..30000 rpm (rad/s), the first 1e-3 rad/s: ROSS's c_eq is
+    Im C(iW) / W, undefined at rest."""
     speeds = [(30000.0 * k / (n_speeds - 1)) * RPM for k in range(n_speeds)]
-    speeds[0] = 1e-3     # ROSS divides Im C(iW) by W for c_eq: no W = 0
+    speeds[0] = 1e-3
+    return speeds
+
+
+def timing(rs, n_speeds: int, runs: int) -> dict:
+    """Wall times of the unbalance response at :func:`speed_grid` speeds on a rotor built
+    beforehand (untimed, as rotorsim's plant), after one warm-up run; with the response at
+    the AMB nodes, for benchmarks/amb.py to check that the two solved the same model."""
+    speeds = speed_grid(n_speeds)
+    t0 = time.perf_counter()
+    _, rotor = amb_rotor(rs, speeds)
+    build_s = time.perf_counter() - t0
+
+    def run():
+        return rotor.run_unbalance_response(UNBALANCE_NODE, UNBALANCE_KG_M, 0.0, frequency=speeds)
+
+    t0 = time.perf_counter()
+    resp = run()
+    first = time.perf_counter() - t0
     times = []
     for _ in range(runs):
         t0 = time.perf_counter()
-        _, rotor = amb_rotor(rs, speeds)
-        rotor.run_unbalance_response(UNBALANCE_NODE, UNBALANCE_KG_M, 0.0, frequency=speeds)
+        run()
         times.append(time.perf_counter() - t0)
-    return {"n_speeds": n_speeds, "times_s": times, "ross_version": rs.__version__}
+    nd, q = rotor.number_dof, resp.forced_resp
+    nodes = [int(b.n) for b in rotor.bearing_elements]
+    return {"n_speeds": n_speeds, "speed_rad_s": speeds, "times_s": times, "first_s": first,
+            "build_s": build_s, "ross_version": rs.__version__, "amb_nodes": nodes,
+            "x_re": [[float(q[nd * n, k].real) for n in nodes] for k in range(n_speeds)],
+            "x_im": [[float(q[nd * n, k].imag) for n in nodes] for k in range(n_speeds)]}
 
 
 def main(argv=None) -> int:
