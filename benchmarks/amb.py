@@ -17,7 +17,9 @@ ratio is of one model.  The load average is recorded with the numbers (a shared 
 Writes ``results/amb.json`` (or ``--out``).
 
     python -m benchmarks.amb --ross-python /tmp/rossvenv/bin/python
-    python -m benchmarks.amb                      # ROSS from benchmarks/.venv-ross (made if absent)
+
+``--ross-python``: a python with a ROSS that has ``ross/bearings/magnetic/`` (the snapshot
+/work/ross_src; how its venv was made: benchmarks/ross_amb_reference.py).
 """
 from __future__ import annotations
 
@@ -91,12 +93,10 @@ def ross_case(py: str, repeats: int) -> dict:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m benchmarks.amb", description=__doc__.splitlines()[0])
     p.add_argument("--repeats", type=int, default=5)
-    p.add_argument("--ross-python", default=None, help="a python with ROSS (default: benchmarks/.venv-ross)")
+    p.add_argument("--ross-python", required=True,
+                   help="a python with ROSS's ross/bearings/magnetic/ (benchmarks/ross_amb_reference.py)")
     p.add_argument("--out", default=os.path.join(HERE, "results"))
     args = p.parse_args(argv)
-    if args.ross_python is None:
-        from .peer import ensure_venv
-        args.ross_python = ensure_venv()
     load_before = os.getloadavg()
     ours, grid = rotorsim_cases(args.repeats)
     theirs = ross_case(args.ross_python, args.repeats)

@@ -5,6 +5,11 @@ Run only with a python that has ROSS (a separate venv: ROSS is not a rotorsim de
     python3 -m venv /tmp/rossvenv && /tmp/rossvenv/bin/pip install /work/ross_src "plotly<7"
     /tmp/rossvenv/bin/python benchmarks/ross_amb_reference.py --out tests/data/ross_amb_example.json
 
+It needs a ROSS with ``ross/bearings/magnetic/`` (the snapshot at /work/ross_src, version
+string 2.3.0).  Installed from that snapshot, pip leaves out ROSS's data files
+(new_units.txt, available_materials.toml, assets/, ...): they were copied from the snapshot's
+ross/ into the venv's site-packages/ross/ by hand, or ``import ross`` fails.
+
 The rotor is ROSS's own ``rotor_example_amb_general_controllers()``
 (ross/bearings/magnetic/amb_models.py; from doi.org/10.14393/ufu.di.2015.186), used as ROSS
 builds it, except that its two ``MagneticBearingElement`` s are rebuilt with
@@ -23,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import platform
 import sys
 import time
@@ -167,7 +173,6 @@ def main(argv=None) -> int:
     out = timing(rs, args.speeds, args.time) if args.time else reference(rs)
     with open(args.out + ".tmp", "w") as f:
         json.dump(out, f, indent=1)
-    import os
     os.replace(args.out + ".tmp", args.out)
     print(f"ross {rs.__version__}: wrote {args.out}", file=sys.stderr)
     return 0
