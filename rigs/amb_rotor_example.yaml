@@ -46,7 +46,8 @@
 #   i0 / g0 = 1000 A/m), so the bearings have NO static stiffness: k_eq(W) = ki kd W^2 / n_f
 #   / (1 + (W / n_f)^2) (25.5 N/m at 1000 rpm), c_eq ~ ki kd = 23.2 N s/m. The closed loop's
 #   rigid-body poles sit at s = 0 (rotorsim finds them within 2e-5 1/s of it, of either
-#   sign by round-off), the rotor cannot carry its weight (rotorsim check: 6.9 A of control
+#   sign by round-off; `rotorsim stability` reports the least damped mode at 0 Hz, zeta 0,
+#   and the range stable), the rotor cannot carry its weight (rotorsim check: 6.9 A of control
 #   current on y at i0 = 1 A), and the bending mode near 6340 rpm is lightly damped (AF ~140,
 #   an orbit above the gap for this imbalance). ROSS's example is a model for synchronous
 #   response and time-response checks, not a design to copy; it is transcribed as given.
