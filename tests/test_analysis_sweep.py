@@ -6,7 +6,7 @@ import pytest
 
 import rotorsim
 from rotorsim.fe.shaft_numpy import shaft_element_matrices_numpy
-from rotorsim.model import build_model
+from rotorsim.plant.build import build_structure
 from rotorsim.rig import rig_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _dense_reference(rig, speeds):
     """Assemble M, C, G, K densely by hand from the rig and solve at each speed."""
-    model = build_model(rig)
+    model = build_structure(rig).layout
     mesh, n = model.mesh, model.n_dof
     shear, rotary = {"timoshenko": (True, True), "rayleigh": (False, True), "euler": (False, False)}[rig.beam]
     Ke, Me, Ge = shaft_element_matrices_numpy(mesh.length, mesh.od, mesh.id, mesh.E, mesh.G, mesh.rho,

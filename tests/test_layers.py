@@ -23,3 +23,28 @@ def test_only_the_command_line_and_the_papers_figures_call_the_package_facade():
     graph = grimp.build_graph("rotorsim", "actuators")
     callers = graph.find_modules_that_directly_import("rotorsim")
     assert all(m.startswith(("rotorsim.cli", "rotorsim.reproduce")) for m in callers), sorted(callers)
+
+
+def test_no_import_cycle_between_folders():
+    """Folders (rotorsim's subpackages and top-level modules, actuators) import each other
+    without cycles, function-local imports counted (grimp reads every import)."""
+    grimp = pytest.importorskip("grimp", reason="import-linter's graph library")
+    graph = grimp.build_graph("rotorsim", "actuators")
+
+    def folder(module):
+        # a subpackage is one node; a top-level module (errors, budget, the facade) is its own
+        parts = module.split(".")
+        return parts[0] if parts[0] != "rotorsim" else ".".join(parts[:2])
+
+    edges = {}
+    for m in graph.modules:
+        for d in graph.find_modules_directly_imported_by(m):
+            a, b = folder(m), folder(d)
+            if a != b:
+                edges.setdefault(a, set()).add(b)
+
+    def reaches(a, b, seen=()):
+        return any(n == b or (n not in seen and reaches(n, b, (*seen, n))) for n in edges.get(a, ()))
+
+    cycles = sorted((a, b) for a in edges for b in edges[a] if reaches(b, a))
+    assert not cycles, cycles

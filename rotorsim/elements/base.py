@@ -21,41 +21,7 @@ and the solvers handle or refuse it (none assumes M constant or symmetric).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-import numpy as np
-
-from ..rig.types import Coefficient
-
-MATRICES = ("M", "K", "C", "G", "Kc")
-SPEED_DEPENDENT = ("M", "K", "C")    # G and Kc are already per unit spin speed
-
-
-@dataclass(frozen=True)
-class Blocks:
-    """``A[dofs[e][i], dofs[e][j]] += values[e, i, j]`` for every block ``e``."""
-
-    matrix: str
-    dofs: np.ndarray        # (n_blocks, k) int64
-    values: np.ndarray      # (n_blocks, k, k)
-
-
-@dataclass(frozen=True)
-class Entries:
-    """``A[rows[e], cols[e]] += signs[e] * coefficients[e].at(speed)``."""
-
-    matrix: str
-    rows: tuple
-    cols: tuple
-    signs: tuple
-    coefficients: tuple     # Coefficient per entry
-
-    @staticmethod
-    def constant(matrix: str, rows, cols, values) -> "Entries":
-        values = [float(v) for v in values]
-        return Entries(matrix, tuple(int(r) for r in rows), tuple(int(c) for c in cols),
-                       (1.0,) * len(values), tuple(Coefficient(v) for v in values))
-
+from ..fe.contributions import MATRICES, SPEED_DEPENDENT, Blocks, Entries  # noqa: F401  (the contract)
 
 PAIR = {"xx": (0, 0), "xy": (0, 1), "yx": (1, 0), "yy": (1, 1)}
 KIND_MATRIX = {"k": "K", "c": "C", "m": "M"}

@@ -45,6 +45,16 @@ class ShaftElements:
             out.append(Blocks("Kc", dofs, np.ascontiguousarray(-eta * (Ke @ _TURN))))
         return out
 
+    def euler_bernoulli_gyroscopic(self, layout) -> list:
+        """G in the Euler-Bernoulli form (shear parameter 0, rotary inertia on): the pattern
+        ROSS's ``ShaftElement.Kst`` uses (rotorsim/fe/spin_acceleration.py, ``"ross"``)."""
+        mesh = self.mesh
+        if not mesh.n_elements:
+            return []
+        _, _, Ge = shaft_element_matrices(mesh.length, mesh.od, mesh.id, mesh.E, mesh.G, mesh.rho, mesh.kappa,
+                                          False, True)
+        return [Blocks("G", layout.element_dofs(), Ge)]
+
 
 def rig_parts(rig) -> tuple:
     """What of the rig this kind is made from (the builder's reuse key: rotor_parts)."""

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from ..elements.base import MATRICES, SPEED_DEPENDENT, Blocks
+from .contributions import MATRICES, SPEED_DEPENDENT, Blocks
 from .shaft_kernels import scatter_banded
 
 RPM = 2.0 * np.pi / 60.0       # rad/s per rpm

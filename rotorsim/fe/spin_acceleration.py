@@ -42,22 +42,12 @@ def plane_rows(structure, plane: str) -> np.ndarray:
 def euler_bernoulli_gyroscopic(structure) -> sp.csr_matrix:
     """G on the free DOFs with each shaft element's block in its Euler-Bernoulli form
     (shear parameter 0, rotary inertia on): the pattern ROSS's ``ShaftElement.Kst`` uses."""
-    from ..elements.shaft import ShaftElements
-    from .shaft_kernels import shaft_element_matrices
     layout = structure.layout
     rows, cols, vals = [], [], []
     for element in structure.elements:
-        if isinstance(element, ShaftElements):
-            m = element.mesh
-            if not m.n_elements:
-                continue
-            _, _, Ge = shaft_element_matrices(m.length, m.od, m.id, m.E, m.G, m.rho, m.kappa, False, True)
-            dofs = layout.element_dofs()
-            rows.append(np.repeat(dofs, 8, axis=1).ravel())
-            cols.append(np.tile(dofs, (1, 8)).ravel())
-            vals.append(Ge.ravel())
-            continue
-        for c in element.contributions(layout):
+        # a shaft declares its Euler-Bernoulli form; every other element's G is as assembled
+        own = getattr(element, "euler_bernoulli_gyroscopic", None)
+        for c in (own(layout) if own is not None else element.contributions(layout)):
             if c.matrix != "G":
                 continue
             if hasattr(c, "dofs"):           # Blocks

@@ -66,12 +66,3 @@ def layout_dofs(mesh: Mesh, elements) -> Layout:
     node_dof = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
     extra_dof = {key: int(node_dof[k] + 4 + off) for key, k, off in requests}
     return Layout(mesh=mesh, node_dof=node_dof, extra_dof=extra_dof, n_dof=int(np.sum(sizes)))
-
-
-def build_model(rig, extra_positions=()) -> Layout:
-    """The DOF layout of a validated rig (the builder's first step)."""
-    from ..elements import elements_from_rig
-    from .mesh import build_mesh
-
-    mesh = build_mesh(rig, extra_positions)
-    return layout_dofs(mesh, elements_from_rig(rig, mesh))
