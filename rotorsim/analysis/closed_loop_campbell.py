@@ -160,14 +160,17 @@ def loop_ports(plant) -> tuple[tuple, tuple]:
 
 
 def closed_loop_campbell(rig, speeds_rpm, avc: bool | None = None, max_frequency_hz: float | None = None,
-                         n_modes: int | None = None) -> ClosedLoopCampbellResult:
+                         n_modes: int | None = None, loop: str | None = None) -> ClosedLoopCampbellResult:
     """Every pole of the loop over speed (up to ``max_frequency_hz``), labelled and tracked.
 
     Observability counts the sensors the controller reads, controllability the
     actuators it drives (all of them with the loop open).  The full model up to
     ``FULL_LIMIT`` free DOFs, else (or with ``n_modes``) the reduced rotor.
+    ``loop`` ``"closed"`` closes the loops (a controller needed), ``"open"`` leaves the
+    actuators attached with zero command; ``avc`` True/False is the same switch under its older
+    name (kept as an alias); neither: closed when the rig has a controller.
     """
-    plant = as_plant(rig, avc)
+    plant = as_plant(rig, avc, loop)
     budget.check_stability(plant, np.size(speeds_rpm), n_modes, source=plant.source)
     speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
     reduced = reduce_rotor(plant, n_modes=n_modes or 30) if (n_modes is not None or plant.n_free > FULL_LIMIT) \

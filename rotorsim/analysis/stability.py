@@ -132,7 +132,7 @@ class StabilityResult:
 
 
 def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = None,
-              max_frequency_hz: float | None = None) -> StabilityResult:
+              max_frequency_hz: float | None = None, loop: str | None = None) -> StabilityResult:
     """Least-damped closed-loop mode at each speed, and the unstable speed ranges.
 
     The full model is used up to ``FULL_LIMIT`` free DOFs, else (or when
@@ -143,8 +143,11 @@ def stability(rig, speeds_rpm, avc: bool | None = None, n_modes: int | None = No
     frequency (the shaft carries no structural damping, so its high modes are
     undamped and would otherwise always be "least damped"); instability is
     always judged on every pole.  Damping ratios within 1e-9 of zero read as 0.
+    ``loop`` ``"closed"`` closes the loops (a controller needed), ``"open"`` leaves the
+    actuators attached with zero command; ``avc`` True/False is the same switch under its older
+    name (kept as an alias); neither: closed when the rig has a controller.
     """
-    plant = as_plant(rig, avc)
+    plant = as_plant(rig, avc, loop)
     budget.check_stability(plant, np.size(speeds_rpm), n_modes, source=plant.source)
     reduced = None
     if n_modes is not None or plant.n_free > FULL_LIMIT:

@@ -241,11 +241,12 @@ def _solver(plant, probes):
 
 
 def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
-          check_stability: bool = True) -> SweepResult:
+          check_stability: bool = True, loop: str | None = None) -> SweepResult:
     """Steady-state imbalance response at every node, sensor and ``at`` position.
 
-    ``avc`` True closes the loops (a controller needed), False leaves the actuators
-    attached with zero command, None: closed when the rig has a controller.  The
+    ``loop`` ``"closed"`` closes the loops (a controller needed), ``"open"`` leaves the
+    actuators attached with zero command; ``avc`` True/False is the same switch under its older
+    name (kept as an alias); neither: closed when the rig has a controller.  The
     steady state is exact: the actuators' and controller's frequency responses enter
     the dynamic stiffness at s = i W (:mod:`rotorsim.plant.frequency`).
 
@@ -265,7 +266,7 @@ def sweep(rig, speeds_rpm, at=(), avc: bool | None = None, refine: bool = True,
     >>> rig = rotorsim.load_rig("rigs/friswell_5_9_1.yaml")          # doctest: +SKIP
     >>> res = rotorsim.sweep(rig, np.linspace(0, 6000, 301), at=[0.5])  # doctest: +SKIP
     """
-    plant = as_plant(rig, avc)
+    plant = as_plant(rig, avc, loop)
     if not np.any(plant.imbalance):
         raise InputError([Problem("imbalance", MISSING, "at least one imbalance for a sweep (an `imbalance: "
                                   "[{x, amount}]` list in the rig, or --set / overrides={'imbalance': [...]})",
