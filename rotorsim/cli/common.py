@@ -34,20 +34,37 @@ def add_output_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print the result as JSON on stdout")
 
 
-def whole_number(minimum: int):
-    """An argparse type: a whole number >= ``minimum``."""
+def _grammar_number(text: str) -> float:
+    """``text`` read by the one number grammar (rotorsim/number_grammar.py), as the rig file's
+    numbers are: ``0x10``, ``1_000``, ``1:00``, ``nan`` and Unicode digits are not numbers."""
+    from ..number_grammar import number_problem, read_number
+    problem = number_problem(text)
+    if problem is not None:
+        if read_number(text) is None:
+            problem = "a number in ASCII decimal such as 12, -0.5 or 1e6 (0x10, 1_000 and 1:00 are not)"
+        else:
+            problem = f"a number that is {problem}"
+        raise argparse.ArgumentTypeError(f"expected {problem}, found {text!r}")
+    return read_number(text)
+
+
+def whole_number(minimum: int | None):
+    """An argparse type: a whole number (>= ``minimum``), by the number grammar (``2e1`` is 20)."""
+    bound = "" if minimum is None else f" >= {minimum}"
+
     def parse(text: str) -> int:
         try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a whole number, found {text!r}")
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"expected a whole number >= {minimum}, found {text!r}")
-        return value
+            value = _grammar_number(text)
+        except argparse.ArgumentTypeError:
+            value = None
+        if value is None or not value.is_integer() or (minimum is not None and value < minimum):
+            raise argparse.ArgumentTypeError(f"expected a whole number{bound}, found {text!r}")
+        return int(value)
     return parse
 
 
 positive_int = whole_number(1)
+any_int = whole_number(None)
 
 #: ``--points`` everywhere: how many values a range is sampled at, both ends included
 POINTS_RULE = "a whole number of points >= 2 (both ends of the range are included)"
@@ -56,22 +73,15 @@ POINTS_RULE = "a whole number of points >= 2 (both ends of the range are include
 def points(text: str) -> int:
     """An argparse type for ``--points``: :data:`POINTS_RULE`, the same message for 0, 1, -3, x."""
     try:
-        value = int(text)
-    except ValueError:
-        value = None
-    if value is None or value < 2:
-        raise argparse.ArgumentTypeError(f"expected {POINTS_RULE}, found {text!r}")
+        value = whole_number(2)(text)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"expected {POINTS_RULE}, found {text!r}") from None
     return value
 
 
 def finite_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, found {text!r}")
-    if value != value or value in (float("inf"), float("-inf")):
-        raise argparse.ArgumentTypeError(f"expected a finite number, found {text!r}")
-    return value
+    """An argparse type: a finite number by the number grammar."""
+    return _grammar_number(text)
 
 
 def speed_rpm(text: str) -> float:

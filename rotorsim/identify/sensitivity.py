@@ -43,7 +43,6 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
 
 from ..errors import MISSING, InputError, Problem
 
@@ -158,17 +157,8 @@ def _block_unit(response_unit: str, reference_unit: str) -> str:
 
 
 def _as_number(value, key: str, source: str, problems: list) -> float | None:
-    if isinstance(value, bool):
-        x = None
-    elif isinstance(value, (int, float)):
-        x = float(value)
-    elif isinstance(value, str):
-        try:
-            x = float(value)
-        except ValueError:
-            x = None
-    else:
-        x = None
+    from ..number_grammar import parse_number
+    x = parse_number(value)      # the one grammar: 0x10, 1_000, nan, Unicode digits are not numbers
     if value is None:
         problems.append(Problem(key, MISSING, "a number", source))
         return None
@@ -273,11 +263,14 @@ def read_sensitivities(path: str | Path) -> Scaling:
     source = str(path)
     if not path.is_file():
         raise InputError([Problem("file", MISSING, "an existing sensitivity YAML file", source)])
+    from ..rig.loader import parse_yaml     # the rig files' YAML: its numbers and string keys
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as err:
-        raise InputError([Problem("file", "not readable as YAML",
-                                  f"valid YAML ({str(err).splitlines()[0]})", source)]) from None
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError([Problem("file", "not readable", f"UTF-8 text ({err})", source)]) from None
+    data, problems = parse_yaml(text, source)
+    if problems:
+        raise InputError(problems)
     return parse_sensitivities(data, source)
 
 

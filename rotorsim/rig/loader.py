@@ -41,12 +41,18 @@ _NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD
 
 
 class _RigYamlLoader(yaml.SafeLoader):
-    """Safe YAML loader with two rig-file fixes.
+    """Safe YAML loader that reads numbers by the one number grammar (number_grammar.py).
 
     * Only ``true``/``false`` are booleans.  YAML 1.1 also reads ``on``, ``off``,
       ``yes`` and ``no`` as booleans, which would turn the rig key ``on:`` into
       ``True``.
-    * Numbers with an exponent but no dot or no exponent sign (``1e6``) are floats.
+    * A plain scalar is a number only when it is ASCII decimal (``12``, ``-0.5``,
+      ``1e6``, ``010`` is ten); YAML 1.1's other forms, ``0x10``, ``0b10000``, ``0o17``,
+      ``1_000_000`` and the sexagesimal ``1:00`` (sixty), stay strings, which the number
+      grammar then refuses with the key's name; ``.inf``/``.nan`` stay floats, refused as
+      not finite.  Dates (``2001-12-14``) stay strings too.
+    * Every mapping key is the string written (``true:``, ``1:``, ``null:`` included),
+      so a key is never a boolean or a number: rig, study and tune keys are names.
 
     Keys given twice in one mapping are found by :func:`_duplicate_keys` on the
     node tree, before construction (which silently keeps the last one).  Nesting
@@ -67,20 +73,46 @@ class _RigYamlLoader(yaml.SafeLoader):
         finally:
             self._depth -= 1
 
+    def construct_decimal_int(self, node):
+        # SafeLoader's int constructor reads a leading 0 as octal (010 -> 8)
+        return int(self.construct_scalar(node), 10)
 
+
+_INT_TAG, _FLOAT_TAG, _STR_TAG = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+                                  "tag:yaml.org,2002:str")
+_KEPT = ("tag:yaml.org,2002:null", "tag:yaml.org,2002:merge", "tag:yaml.org,2002:value",
+         "tag:yaml.org,2002:yaml")
 _RigYamlLoader.yaml_implicit_resolvers = {
-    first: [(tag, rx) for tag, rx in resolvers if tag != _BOOL_TAG]
+    first: [(tag, rx) for tag, rx in resolvers if tag in _KEPT]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
 _RigYamlLoader.add_implicit_resolver(
     _BOOL_TAG, re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
-# YAML 1.1 wants a dot and a signed exponent in a float, so `1e6` and `1.0e6` would
-# arrive as strings; read them as numbers (as YAML 1.2 does) so actuator plug-ins,
-# which get their params unchecked, see floats too.  A quoted "1e6" stays a string.
+_RigYamlLoader.add_implicit_resolver(_INT_TAG, re.compile(r"^[-+]?[0-9]+$"), list("-+0123456789"))
+# the grammar's decimal form (YAML 1.2's): `1e6` and `1.0e6` are numbers, though YAML 1.1
+# wants a dot and a signed exponent, so actuator plug-ins, which get their params
+# unchecked, see floats too.  A quoted "1e6" stays a string.
 _RigYamlLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    _FLOAT_TAG, re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$"),
     list("-+.0123456789"))
+_RigYamlLoader.add_implicit_resolver(
+    _FLOAT_TAG, re.compile(r"^(?:[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"), list("-+."))
+_RigYamlLoader.add_constructor(_INT_TAG, _RigYamlLoader.construct_decimal_int)
+
+
+def _string_keys(node, visited: set) -> None:
+    """Tag every scalar mapping key (but a merge ``<<``) as a string, in place."""
+    if id(node) in visited:
+        return
+    visited.add(id(node))
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            if isinstance(key_node, yaml.ScalarNode) and key_node.tag != "tag:yaml.org,2002:merge":
+                key_node.tag = _STR_TAG
+            _string_keys(value_node, visited)
+    elif isinstance(node, yaml.SequenceNode):
+        for child in node.value:
+            _string_keys(child, visited)
 
 
 def parse_yaml(text: str, source: str):
@@ -112,6 +144,8 @@ def parse_yaml(text: str, source: str):
                                       f"at most {MAX_EXPANDED_NODES} values once aliases (*name) "
                                       "are expanded", source)]
         problems = [] if node is None else _duplicate_keys(node, "", source, set())
+        if node is not None:
+            _string_keys(node, set())
         data = None if node is None else loader.construct_document(node)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark

@@ -17,6 +17,8 @@ from ..errors import MISSING, UNSHOWABLE, Problem, brief_repr
 from ..number_grammar import SMALLEST_NORMAL, parse_number, read_number
 
 REQUIRED = object()  # default meaning "the key must be present"
+#: added to the message for a string outside the number grammar (number_grammar.py)
+NOT_DECIMAL = " written in ASCII decimal such as 12, -0.5 or 1e6 (0x10, 0b101, 1_000 and 1:00 are not numbers)"
 
 
 def join(path: str, key: Any) -> str:
@@ -164,6 +166,8 @@ class Checker:
             elif x is not None and x != 0.0 and abs(x) < SMALLEST_NORMAL:
                 self.add(where, value, f"a number{bounds} that is 0 or of magnitude >= "
                                        f"{SMALLEST_NORMAL:.4g} (a subnormal carries almost no digits)")
+            elif x is None and isinstance(value, str):
+                self.add(where, value, f"a number{bounds}{NOT_DECIMAL}")
             else:
                 self.add(where, value, f"a finite number{bounds}")
             return None
@@ -190,7 +194,8 @@ class Checker:
         number = parse_number(value)
         if (number is None or not number.is_integer() or (ge is not None and number < ge)
                 or (le is not None and number > le)):
-            self.add(where, value, f"a whole number{bound}")
+            grammar = NOT_DECIMAL if isinstance(value, str) and read_number(value) is None else ""
+            self.add(where, value, f"a whole number{bound}{grammar}")
             return None
         return int(number)
 
