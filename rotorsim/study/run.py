@@ -11,7 +11,8 @@ from .engines import batches, dask_workers, default_workers, run_dask, run_local
 from .result import StudyResult
 from .sampling import case_count, cases
 from .spec import MAX_CASES, ENGINES, StudySpec, constraint_number, load_study
-from .table import Journal, fingerprint
+from .journal import Journal, fingerprint
+from .lock import FolderLock
 
 
 def case_estimate(plant, compute) -> budget.Estimate:
@@ -80,14 +81,30 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
     scheduler, client
         The Dask scheduler's address, or a ``dask.distributed.Client``.
     resume : bool
-        Keep the rows journalled in ``out`` by an interrupted run of the same study.
+        Keep the rows journalled in ``out`` by an interrupted run of the same study: each
+        row is validated (rotorsim/study/journal.py) and the ones that do not are
+        computed again (a warning says how many and why).
     progress : callable, optional
         ``progress(fraction)`` after each batch.
 
     Returns
     -------
     StudyResult
+
+    Raises
+    ------
+    InputError
+        Also when another live run holds ``out`` (rotorsim/study/lock.py).
     """
+    if out is None:
+        return _study(spec, None, engine, workers, scheduler, client, resume, progress, batch_size)
+    with FolderLock(out, "--out"):
+        return _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size)
+
+
+def _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size) -> StudyResult:
+    import warnings
+
     import rotorsim
     from ..rig.loader import read_rig_data
     if not isinstance(spec, StudySpec):
@@ -116,8 +133,12 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         check_study_budget(spec, plant, n, n_workers)
         todo = list(enumerate(cases(spec)))
         context = CaseContext(base=base, source=str(spec.rig), compute=spec.compute)
-        journal = None if out is None else Journal(out, fingerprint(base, [v for _, v in todo], spec.compute), resume)
+        journal = None if out is None else Journal(out, fingerprint(base, [v for _, v in todo], spec.compute),
+                                                   resume, cases=dict(todo))
         done = dict(journal.done) if journal else {}
+        if journal and journal.rejected:
+            warnings.warn(f"--resume: kept {len(done)} journalled rows of {n}; computing again "
+                          f"{journal.rejected_text()} rows that did not validate", stacklevel=2)
         work = batches([c for c in todo if c[0] not in done], n_workers, batch_size or conf.get("batch"))
         runner = {"local": lambda: run_local(context, work),
                   "processes": lambda: run_processes(context, work, n_workers),

@@ -1,81 +1,13 @@
-"""The study's table: rows as cases finish (the journal, for ``--resume``), then CSV and JSON.
+"""The study's table: CSV cells and column order (the journal of rows as cases finish is
+:mod:`rotorsim.study.journal`, for ``--resume``).
 
-While a study runs, each finished batch is appended to ``DIR/cases.partial.jsonl``
-(one JSON row per line, flushed to disk), after a first line naming the study by a
-fingerprint of its cases and computes.  A study started again with ``resume`` reads
-the rows of the same study from it and computes only the others; a journal of
-another study is refused, never mixed in.  When every case is done the whole set
-(``cases.csv``, ``cases.json``, ``study.png``) is written at once and the journal removed.
-
-Floats are written with ``repr`` in both files, so a table read back is the table
-computed, digit for digit.
+When every case is done the whole set (``cases.csv``, ``cases.json``, ``study.png``)
+is written at once and the journal removed.  Floats are written with ``repr`` in both
+files, so a table read back is the table computed, digit for digit.
 """
 from __future__ import annotations
 
-import hashlib
-import json
-import os
-from pathlib import Path
-
-from ..errors import InputError, Problem
-
-JOURNAL = "cases.partial.jsonl"
-
-
-def fingerprint(base: dict, cases: list, compute) -> str:
-    """A hash of what determines the table: the base rig's data, the cases and the computes."""
-    text = json.dumps({"base": base, "cases": cases, "compute": [(c.analysis, c.params) for c in compute]},
-                      sort_keys=True, default=repr)
-    return hashlib.sha256(text.encode("utf-8", "backslashreplace")).hexdigest()
-
-
-class Journal:
-    """Appends finished rows to ``folder/cases.partial.jsonl``; reads them back for a resume."""
-
-    def __init__(self, folder, key: str, resume: bool):
-        self.path = Path(folder) / JOURNAL
-        self.key = key
-        self.done: dict[int, dict] = {}
-        if resume and self.path.exists():
-            self.done = self._read()
-        Path(folder).mkdir(parents=True, exist_ok=True)
-        fresh = not self.done
-        self._fh = open(self.path, "w" if fresh else "a", encoding="utf-8")
-        if fresh:
-            self._write({"study": key})
-
-    def _read(self) -> dict:
-        lines = self.path.read_text(encoding="utf-8").splitlines()
-        try:
-            head = json.loads(lines[0]) if lines else {}
-        except ValueError:
-            head = {}
-        if head.get("study") != self.key:
-            raise InputError([Problem("--resume", str(self.path), "the partial table of this same study "
-                                      "(it was written by a study with other cases, computes or base rig; "
-                                      "run without --resume to start over)", "study")])
-        done = {}
-        for line in lines[1:]:
-            try:
-                row = json.loads(line)
-            except ValueError:      # the last line of a study killed while writing it
-                continue
-            done[int(row["case"])] = row
-        return done
-
-    def _write(self, obj) -> None:
-        self._fh.write(json.dumps(obj) + "\n")
-
-    def add(self, rows: list[dict]) -> None:
-        for row in rows:
-            self._write(row)
-        self._fh.flush()
-        os.fsync(self._fh.fileno())
-
-    def close(self, finished: bool) -> None:
-        self._fh.close()
-        if finished:
-            self.path.unlink(missing_ok=True)
+from .journal import JOURNAL, Journal, fingerprint  # noqa: F401  (their former home)
 
 
 def cell(value) -> str:
