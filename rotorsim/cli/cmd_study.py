@@ -1,7 +1,7 @@
 """``rotorsim study STUDY.yaml [--out DIR] [--workers N | --scheduler tcp://HOST:PORT] [--resume]``."""
 from __future__ import annotations
 
-from .common import add_budget_options, check_out_folder, positive_int, print_text, refuse
+from .common import add_budget_options, check_out_folder, finite_float, positive_int, print_text, refuse
 from .progress import ProgressBar
 
 
@@ -18,6 +18,9 @@ def add_parser(sub) -> None:
     p.add_argument("--workers", type=positive_int, default=None, help="local worker processes (default: the cores)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="a running Dask scheduler, tcp://HOST:PORT (needs rotorsim[dask])")
+    p.add_argument("--scheduler-timeout-s", type=finite_float, default=None, metavar="S",
+                   help="how long to wait for the scheduler to answer (default 10 s; something other than "
+                        "a Dask scheduler at the address is refused after it)")
     p.add_argument("--resume", action="store_true",
                    help="keep the rows an interrupted run of this study journalled in --out")
     p.add_argument("--json", action="store_true", help="print the table as JSON on stdout")
@@ -39,7 +42,7 @@ def run(args) -> int:
     bar = ProgressBar("study")
     try:
         result = study(spec, out=args.out, engine=engine, workers=args.workers, scheduler=args.scheduler,
-                       resume=args.resume, progress=bar)
+                       resume=args.resume, progress=bar, scheduler_timeout_s=args.scheduler_timeout_s)
     finally:
         bar.close()
     if args.json:

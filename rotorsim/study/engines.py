@@ -58,20 +58,11 @@ def run_processes(context, work, workers: int):
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def dask_client(scheduler: str | None):
-    """A client of the Dask scheduler at ``scheduler``; InputError when Dask is missing or unreachable."""
-    try:
-        from dask.distributed import Client
-    except ImportError:
-        raise InputError([Problem("engine", "dask", "dask.distributed installed (pip install "
-                                  "'rotorsim[dask]')", "study")]) from None
-    if not scheduler:
-        raise InputError([Problem("--scheduler", None, "the address of a running Dask scheduler "
-                                  "(tcp://HOST:PORT) for the dask engine", "study")])
-    try:
-        return Client(scheduler, timeout="10s")
-    except (OSError, TimeoutError) as err:
-        raise InputError([Problem("--scheduler", scheduler, f"a reachable Dask scheduler ({err})", "study")]) from None
+def dask_client(scheduler: str | None, timeout_s: float | None = None):
+    """A client of the Dask scheduler at ``scheduler``; InputError when Dask is missing, the address
+    is not one, or no Dask scheduler answers there within ``timeout_s`` (rotorsim/study/scheduler.py)."""
+    from .scheduler import DEFAULT_TIMEOUT_S, connect
+    return connect(scheduler, DEFAULT_TIMEOUT_S if timeout_s is None else timeout_s)
 
 
 def run_dask(context, work, client=None, scheduler: str | None = None):

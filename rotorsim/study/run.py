@@ -63,7 +63,8 @@ def _best(rows, best):
 
 
 def study(spec, out=None, engine: str | None = None, workers: int | None = None, scheduler: str | None = None,
-          client=None, resume: bool = False, progress=None, batch_size: int | None = None) -> StudyResult:
+          client=None, resume: bool = False, progress=None, batch_size: int | None = None,
+          scheduler_timeout_s: float | None = None) -> StudyResult:
     """Run a study: every case's rig built once, every compute run on it, one row per case.
 
     Parameters
@@ -80,6 +81,8 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         Processes of the ``processes`` engine (default: the cores).
     scheduler, client
         The Dask scheduler's address, or a ``dask.distributed.Client``.
+    scheduler_timeout_s : float, optional
+        How long to wait for the scheduler to answer (default 10 s, rotorsim/study/scheduler.py).
     resume : bool
         Keep the rows journalled in ``out`` by an interrupted run of the same study: each
         row is validated (rotorsim/study/journal.py) and the ones that do not are
@@ -97,12 +100,15 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         Also when another live run holds ``out`` (rotorsim/study/lock.py).
     """
     if out is None:
-        return _study(spec, None, engine, workers, scheduler, client, resume, progress, batch_size)
+        return _study(spec, None, engine, workers, scheduler, client, resume, progress, batch_size,
+                      scheduler_timeout_s)
     with FolderLock(out, "--out"):
-        return _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size)
+        return _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size,
+                      scheduler_timeout_s)
 
 
-def _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size) -> StudyResult:
+def _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size,
+           scheduler_timeout_s) -> StudyResult:
     import warnings
 
     import rotorsim
@@ -122,7 +128,7 @@ def _study(spec, out, engine, workers, scheduler, client, resume, progress, batc
         raise InputError([Problem("vary", n, f"at most {MAX_CASES} cases", spec.source)])
     if engine == "dask" and client is None:
         from .engines import dask_client
-        client = dask_client(scheduler)
+        client = dask_client(scheduler, scheduler_timeout_s)
         own_client = True
     else:
         own_client = False
