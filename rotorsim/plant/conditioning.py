@@ -19,6 +19,13 @@ refuse such models naming the element that owns the DOF (docs/limits.md):
   most 1e3 times the inertia ``M_ii``.  A rigid body has ``Ip <= 2 Id`` (its
   polar moment is at most the sum of the two diametral ones); rotation-rotation
   entries only, where the shaft's consistent matrices give at most 2.0 (shipped rigs).
+* A positive definite mass: the symmetric part of ``M`` (its kinetic energy
+  ``v' M v / 2``) is positive definite at every speed of the bearing mass tables (a
+  table is linear between its speeds and constant beyond, and positive definite
+  matrices are a convex set, so its speeds suffice).  A negative bearing mass
+  coefficient larger than the mass it sits on gave a negative kinetic energy, modes
+  of no meaning and a LinAlgError in the reduced models (issue 22).  An unsymmetric
+  ``mxy != myx`` is accepted (solved by LU) as long as the symmetric part is.
 * ``ECCENTRICITY``: an imbalance ``amount`` is at most the rotor's mass times its
   length (an eccentricity beyond the rotor itself is no imbalance); 1e308 kg m
   times the square of a speed overflowed to NaN responses.
@@ -29,7 +36,8 @@ import numpy as np
 
 from ..errors import InputError, Problem
 
-__all__ = ["MASS_SPREAD", "INERTIA_SPREAD", "GYRO_RATIO", "refuse_ill_conditioned", "refuse_imbalance"]
+__all__ = ["MASS_SPREAD", "INERTIA_SPREAD", "GYRO_RATIO", "refuse_ill_conditioned", "refuse_imbalance",
+           "refuse_indefinite_mass"]
 
 MASS_SPREAD = 1e12
 INERTIA_SPREAD = 1e16
@@ -156,3 +164,58 @@ def refuse_imbalance(mats, layout, free, imbalances, source: str) -> None:
                 for i, u in enumerate(imbalances) if not abs(u.amount) <= limit]
     if problems:
         raise InputError(problems)
+
+
+def _symmetric_upper_band(ab: np.ndarray, bw: int) -> np.ndarray:
+    """The upper band form (LAPACK's, ``cholesky_banded``) of the symmetric part of a band matrix."""
+    n = ab.shape[1]
+    up = np.zeros((bw + 1, n))
+    for u in range(bw + 1):          # s[j-u, j] = (a[j-u, j] + a[j, j-u]) / 2
+        up[bw - u, u:] = 0.5 * (ab[bw - u, u:] + ab[bw + u, :n - u])
+    return up
+
+
+def refuse_indefinite_mass(layout, elements, mats, free, source: str) -> None:
+    """Raise :class:`InputError` when the symmetric part of ``M`` is not positive definite at
+    some speed of the bearing mass tables (module docstring), naming the bearing or housing
+    mass coefficient that makes it so."""
+    from scipy.linalg import LinAlgError, cholesky_banded
+    speeds = [0.0]
+    if mats.mass_varies:
+        speeds = sorted({0.0, *(float(s) for c in mats.m_speed.coefficients if c.speed_rpm is not None
+                                for s in c.speed_rpm)})
+    for rpm in speeds:
+        M = mats.mass_at(rpm)
+        try:
+            cholesky_banded(_symmetric_upper_band(M, mats.bw), lower=False, check_finite=False)
+            continue
+        except LinAlgError:
+            pass
+        path, found = _indefinite_owner(elements, rpm)
+        if path is None:     # not reached by the shipped elements (shaft and disk masses are definite)
+            path, found = "(model)", f"a mass matrix of least diagonal {M[mats.bw].min():.4g} kg"
+        if mats.mass_varies:
+            found = f"{found} at {rpm:g} rpm"
+        raise InputError([Problem(path, found,
+                                  "mass coefficients that keep the rotor's mass matrix positive definite "
+                                  "(a kinetic energy v'Mv/2 > 0 for every motion: a negative bearing mass "
+                                  "no larger than the mass it sits on, cross terms below the direct ones; "
+                                  "a tabulated one at every speed of its table)", source)])
+
+
+def _indefinite_owner(elements, rpm: float):
+    """(key path, value) of the bearing or housing mass coefficient whose own symmetric 2 x 2
+    mass is the most indefinite (shaft and disk masses are positive definite, so a sum that
+    is not has such a term), or (None, None)."""
+    worst, out = 0.0, (None, None)
+    for e in elements:
+        if not callable(getattr(e, "coefficient", None)):
+            continue
+        m = {k: float(e.coefficient(k).at(rpm)) for k in ("mxx", "myy", "mxy", "myx")}
+        cross = 0.5 * (m["mxy"] + m["myx"])
+        low = float(np.linalg.eigvalsh([[m["mxx"], cross], [cross, m["myy"]]])[0])
+        if low < worst:
+            key = (min(("mxx", "myy"), key=m.get) if min(m["mxx"], m["myy"]) < 0
+                   else max(("mxy", "myx"), key=lambda k: abs(m[k])))    # the cross terms make it indefinite
+            worst, out = low, (f"{e.key_path}.{key}", m[key])
+    return out

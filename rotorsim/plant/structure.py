@@ -8,7 +8,7 @@ import numpy as np
 from ..errors import InputError, Problem
 from ..fe.assembly import RPM, GlobalMatrices, assemble, restrict_to_free
 from ..model.model import Layout
-from .conditioning import refuse_ill_conditioned
+from .conditioning import refuse_ill_conditioned, refuse_indefinite_mass
 
 __all__ = ["RPM", "Structure", "assemble_structure"]
 
@@ -85,6 +85,7 @@ def assemble_structure(layout: Layout, elements, name: str = "", source: str = "
     mats, free = restrict_to_free(assemble(layout, elements))
     _refuse_non_finite(mats, name, source)
     refuse_ill_conditioned(layout, elements, mats, free, source)
+    refuse_indefinite_mass(layout, elements, mats, free, source)
     free_index = -np.ones(layout.n_dof, dtype=np.int64)
     free_index[free] = np.arange(free.size)
     return Structure(layout=layout, elements=tuple(elements), mats=mats, free=free, free_index=free_index)
