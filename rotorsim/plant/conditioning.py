@@ -170,7 +170,7 @@ def _symmetric_upper_band(ab: np.ndarray, bw: int) -> np.ndarray:
     """The upper band form (LAPACK's, ``cholesky_banded``) of the symmetric part of a band matrix."""
     n = ab.shape[1]
     up = np.zeros((bw + 1, n))
-    for u in range(bw + 1):          # s[j-u, j] = (a[j-u, j] + a[j, j-u]) / 2
+    for u in range(min(bw, n - 1) + 1):          # s[j-u, j] = (a[j-u, j] + a[j, j-u]) / 2
         up[bw - u, u:] = 0.5 * (ab[bw - u, u:] + ab[bw + u, :n - u])
     return up
 

@@ -42,9 +42,19 @@ class Structure:
         return self.free_index[x], self.free_index[y]
 
     def pairs(self) -> tuple[np.ndarray, np.ndarray]:
-        """Free indices of (x, y) pairs where both are free: for whirl and normalization."""
+        """Free indices of (x, y) pairs where both are free: for whirl and normalization.
+
+        Raises :class:`InputError` when there is none: every node is held by a support
+        (one shaft element between two supports), so a mode has no lateral motion at
+        any node to normalize, to classify as forward or backward or to plot.
+        """
         x, y = self.node_translations()
         ok = (x >= 0) & (y >= 0)
+        if not np.any(ok):
+            raise InputError([Problem("supports", f"supports holding all {ok.size} nodes of the mesh in x or y",
+                                      "at least one node whose lateral motion (x and y) is free, for modes: "
+                                      "with one shaft element between two supports every node is held; give "
+                                      "the section more elements (shaft[i].elements >= 2)", "")])
         return x[ok], y[ok]
 
     def expand(self, q: np.ndarray) -> np.ndarray:
