@@ -15,6 +15,37 @@ import tempfile
 from pathlib import Path
 
 
+#: the longest file name and path most file systems take (ext4, XFS, APFS: 255 bytes a name;
+#: Linux: 4096 bytes a path); a longer --out ended in "OSError: File name too long"
+NAME_MAX_BYTES = 255
+PATH_MAX_BYTES = 4096
+#: the longest name written inside an output folder: ".<stem>.partial-XXXXXXXX/" and the files
+LONGEST_INNER_NAME = 40
+
+
+def path_length_problem(path: str | os.PathLike) -> str | None:
+    """Why ``path`` cannot be a folder of results by its length alone, or None.
+
+    Each component must fit the file system's name limit (``os.pathconf``'s
+    ``PC_NAME_MAX`` where it answers, else 255 bytes) and the whole, with the files
+    written inside it, the path limit (4096 bytes).
+    """
+    raw = os.fsencode(os.path.abspath(os.fspath(path)))
+    limit = NAME_MAX_BYTES
+    try:
+        limit = os.pathconf(next((str(q) for q in Path(os.fsdecode(raw)).parents if q.exists()), "/"),
+                            "PC_NAME_MAX")
+    except (OSError, ValueError):
+        pass
+    longest = max(raw.split(b"/"), key=len)
+    if len(longest) > limit:
+        return (f"a folder path whose every name is at most {limit} bytes (the file system's limit; "
+                f"one here is {len(longest)} bytes)")
+    if len(raw) + LONGEST_INNER_NAME > PATH_MAX_BYTES:
+        return f"a folder path of at most {PATH_MAX_BYTES - LONGEST_INNER_NAME} bytes (here {len(raw)})"
+    return None
+
+
 def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file in the same folder."""
     path = Path(path)

@@ -148,3 +148,20 @@ def test_study_rig_with_yaml11_boolean_keys(tmp_path):
     with pytest.raises(InputError) as err:
         study(path, out=tmp_path / "out2")
     assert {p.key_path for p in err.value.problems} >= {"yes", "true"}
+
+
+def test_study_of_a_rig_written_back_by_pyyaml(tmp_path):
+    """Issue 22 item 9 as found: a rig read by yaml.safe_load (`on` -> True) and written back by
+    yaml.safe_dump says `true: housing:b1`; a study of it ended in a TypeError (a boolean key
+    beside string keys in the study's fingerprint).  `true` where `on` belongs means `on`."""
+    import yaml
+    from rotorsim.study import study
+    data = yaml.safe_load(HOUSING.read_text())
+    assert True in data["sensors"][2]
+    (tmp_path / "base.yaml").write_text(yaml.safe_dump(data))
+    assert "true: housing:b1" in (tmp_path / "base.yaml").read_text()
+    path = tmp_path / "s.yaml"
+    path.write_text("rig: base.yaml\nvary:\n  - {key: bearings[0].kxx, values: [1.0e7, 2.0e7]}\n"
+                    "compute:\n  - {analysis: modes, speed_rpm: 0, count: 2}\n")
+    result = study(path, out=tmp_path / "out")
+    assert [r["status"] for r in result.rows] == ["ok", "ok"]

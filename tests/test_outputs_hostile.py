@@ -157,3 +157,13 @@ def test_identify_at_the_edge_of_the_magnitude_range_fits(tmp_path, capsys):
     num, den = d["num"], d["den"]
     assert num[0] / den[0] == pytest.approx(1e149, rel=1e-9)
     assert den[0] / den[1] == pytest.approx(2 * np.pi * 100, rel=1e-9)
+
+
+def test_an_out_name_beyond_the_file_systems_limit_is_exit_2(tmp_path, capsys):
+    """Issue 22 item 10: an --out name over 255 bytes ended in OSError (exit 1)."""
+    rig = str(Path(__file__).resolve().parents[1] / "rigs" / "housing_example.yaml")
+    for out in (tmp_path / ("a" * 300), tmp_path / ("\u00e9" * 128) / "x", tmp_path / "/".join(["b" * 200] * 25)):
+        assert main(["modes", rig, "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert "--out" in err and "bytes" in err
+    assert main(["modes", rig, "--out", str(tmp_path / ("c" * 255))]) == 0      # at the limit: fine

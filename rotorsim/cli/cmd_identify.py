@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError, Problem
-from .common import add_output_options, finite_float, whole_number
+from .common import add_output_options, check_out_folder, finite_float, whole_number
 
 _order = whole_number(0)
 
@@ -64,10 +64,8 @@ def run(args) -> int:
     improper = improper_orders(args.num_order, args.den_order, "--num-order")
     if improper:
         raise InputError([improper])
+    check_out_folder(args.out)
     out = Path(args.out) if args.out else None
-    if out is not None and out.exists() and not out.is_dir():
-        raise InputError([Problem("--out", str(out), "a folder (or a path to create one)",
-                                  "command line")])
     result = identify(
         args.measurement, args.num_order, args.den_order, scale=args.scale,
         response_sensitivity=args.response_sensitivity,

@@ -19,6 +19,10 @@ def check_out_folder(text) -> None:
         return
     if not str(text).strip():
         raise refuse("--out", text, "a folder path (it is empty)")
+    from ..io import path_length_problem
+    too_long = path_length_problem(text)
+    if too_long:
+        raise refuse("--out", str(text), too_long)
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise refuse("--out", str(text), "a folder (or a path to create one), not an existing file")

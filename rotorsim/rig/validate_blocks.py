@@ -39,10 +39,13 @@ def _fix_on_key(entry: dict) -> dict:
     """Undo YAML 1.1 reading the key ``on`` as ``True``.
 
     The rig loader's YAML reader keeps ``on`` a string, but a caller who ran
-    ``yaml.safe_load`` themselves hands :func:`rig_from_dict` a ``True`` key.
+    ``yaml.safe_load`` themselves hands :func:`rig_from_dict` a ``True`` key, and a
+    file written back by ``yaml.safe_dump`` then says ``true:`` (which the loader
+    reads as the string ``"true"``: keys are names).  Here, where ``on`` is a key and
+    ``true`` is not, both mean ``on``.
     """
-    if True in entry and "on" not in entry:
-        entry = {("on" if k is True else k): v for k, v in entry.items()}
+    if "on" not in entry and (True in entry or "true" in entry):
+        entry = {("on" if k is True or k == "true" else k): v for k, v in entry.items()}
     return entry
 
 
