@@ -31,6 +31,7 @@ def test_the_long_cases_are_marked_slow():
         "test_runup_reference.py::test_runup_with_spin_acceleration_matches_full_reference",
         "test_study.py::test_an_interrupted_study_resumes_to_the_same_table",
         "test_study_journal.py::test_two_concurrent_cli_studies_on_one_folder",
+        "test_study_broken_pool.py::test_a_worker_killed_mid_study_leaves_the_whole_table",
         "test_study_engines.py::test_a_two_worker_dask_cluster_and_a_process_pool_give_the_local_table",
         "test_tune.py::test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations",
         "test_linearize.py::test_python_control_response_of_the_export_equals_frf",

@@ -46,16 +46,46 @@ def run_local(context, work):
         yield run_batch(context, batch)
 
 
-def run_processes(context, work, workers: int):
+#: how many times a broken process pool (a worker killed from outside: kill -9, the kernel's
+#: out-of-memory killer) is started again for the batches it lost
+POOL_RESTARTS = 2
+
+
+def _spawn_pool(workers: int):
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
-    try:
-        futures = [pool.submit(run_batch, context, batch) for batch in work]
-        for f in as_completed(futures):
-            yield f.result()
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    from concurrent.futures import ProcessPoolExecutor
+    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+
+
+def run_processes(context, work, workers: int, make_pool=_spawn_pool):
+    """Each batch on a pool of ``workers`` processes; the batches of a pool broken by a
+    killed worker are submitted again to a new pool (at most :data:`POOL_RESTARTS` times),
+    then :class:`InputError` at ``--workers`` (the finished rows are journalled: ``--resume``)."""
+    from concurrent.futures import as_completed
+    from concurrent.futures.process import BrokenProcessPool
+    pending = dict(enumerate(work))
+    for attempt in range(POOL_RESTARTS + 1):
+        pool = make_pool(workers)
+        broken = False
+        try:
+            futures = {pool.submit(run_batch, context, batch): i for i, batch in pending.items()}
+            for f in as_completed(futures):
+                try:
+                    rows = f.result()
+                except BrokenProcessPool:
+                    broken = True
+                    continue
+                del pending[futures[f]]
+                yield rows
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+        if not broken or not pending:
+            return
+    raise InputError([Problem("--workers", workers, f"worker processes that finish their cases (the pool "
+                              f"broke {POOL_RESTARTS + 1} times: a worker was killed, by a signal or the "
+                              f"out-of-memory killer; {sum(len(b) for b in pending.values())} cases are "
+                              "not done; the finished ones are journalled in --out: run again with --resume, "
+                              "fewer --workers or a larger memory)", "study")])
 
 
 def dask_client(scheduler: str | None, timeout_s: float | None = None):
