@@ -43,8 +43,13 @@ def _controller(rig, sensors, problems):
         block = timed_controller(block, spec.filters, spec.params.get("sample_rate_hz"), spec.params.get("delay_s"))
     mats = block.core + (block.A, block.B, block.C, block.D) + (block.discrete or ())
     if not all(np.all(np.isfinite(m)) for m in mats):
-        problems.append(Problem("controller", spec.type, "filters, sample rate and delay whose realization is "
-                                "finite in double precision", rig.source))
+        given = {k: spec.params.get(k) for k in ("sample_rate_hz", "delay_s") if spec.params.get(k)}
+        if spec.filters:
+            given["filters"] = f"{len(spec.filters)} filters"
+        keys = ", ".join(f"controller.{k}" for k in given) or "controller"
+        problems.append(Problem(keys, ", ".join(f"{k} {v}" for k, v in given.items()) or spec.type,
+                                "filters, sample rate and delay whose realization (with the controller's own "
+                                "states) is finite in double precision", rig.source))
         return None
     return block
 

@@ -34,6 +34,12 @@ FILTER_KEYS = {"notch": ("type", "freq_hz", "width_hz", "depth_db"),
 MAX_DELAY_S = 1.0
 # a digital controller above 10 MHz is none; the run-up's step divides the sample period
 MAX_SAMPLE_RATE_HZ = 1e7
+# below 1 Hz it controls no rotor vibration (modes of tens of Hz and up), and a hold of
+# 1e300 s overflowed the exact discretization exp(A T) (issue 22: 1e-300 Hz crashed stability)
+MIN_SAMPLE_RATE_HZ = 1.0
+# a delay below 1 ns is no delay at rotor frequencies; its Pade poles (~ 6 / delay) overflowed
+# at 1e-300 s, which was reported as the controller's type
+MIN_DELAY_S = 1e-9
 MAX_DELAY_SAMPLES = 1000
 LOOP_KEYS = ("sensor", "actuator", "gain")
 
@@ -105,8 +111,16 @@ def _timing(ck: Checker, entry: dict, params: dict):
     after a problem)."""
     if "sample_rate_hz" in entry:
         params["sample_rate_hz"] = ck.number(entry, "sample_rate_hz", "controller", gt=0.0, le=MAX_SAMPLE_RATE_HZ)
+        if params["sample_rate_hz"] is not None and params["sample_rate_hz"] < MIN_SAMPLE_RATE_HZ:
+            ck.add("controller.sample_rate_hz", entry["sample_rate_hz"], f"a digital controller's rate of "
+                   f"{MIN_SAMPLE_RATE_HZ:g} Hz to {MAX_SAMPLE_RATE_HZ:g} Hz (a slower one controls no rotor mode)")
+            params["sample_rate_hz"] = None
     if "delay_s" in entry:
         params["delay_s"] = ck.number(entry, "delay_s", "controller", ge=0.0, le=MAX_DELAY_S)
+        if params["delay_s"] is not None and 0.0 < params["delay_s"] < MIN_DELAY_S:
+            ck.add("controller.delay_s", entry["delay_s"], f"a delay of 0 or {MIN_DELAY_S:g} s to {MAX_DELAY_S:g} s "
+                   "(a shorter one is no delay at rotor frequencies: write 0)")
+            params["delay_s"] = None
     rate, delay = params.get("sample_rate_hz"), params.get("delay_s")
     if rate and delay and delay * rate > MAX_DELAY_SAMPLES:
         # the sampled loop holds one state per actuator for every sample of delay
