@@ -50,6 +50,9 @@ GIB = 2.0 ** 30
 # a speed above this is a slip: the fastest rotating machines (dental turbines,
 # micro gas turbines) stay below 5e5 rpm
 MAX_SPEED_RPM = 1e6
+# a frequency above this is a slip too: the identify file's ceiling, past any sensor or
+# actuator bandwidth (1e300 Hz overflowed a plug-in's response, which was then blamed)
+MAX_FREQUENCY_HZ = 1e12
 # must match the analyses' own switches (rotorsim/analysis/eigen.py, stability.py)
 DENSE_EIGEN_LIMIT = 40
 STABILITY_FULL_LIMIT = 400

@@ -95,7 +95,7 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
     assert main(["report", str(rig)]) == 2
     assert "analysis.operating" in capsys.readouterr().err
     assert main(["report", str(rig), "--min-rpm", "3000", "--max-rpm", "2000"]) == 2
-    assert "0 < min_rpm <= max_rpm <= trip_rpm" in capsys.readouterr().err
+    assert "--max-rpm: found 2000.0; expected a speed >= --min-rpm" in capsys.readouterr().err   # the flags, issue 22
     bad = _friswell(tmp_path, {"operating": {"min_rpm": 100, "max_rpm": 50}})
     assert main(["report", str(bad)]) == 2
     assert "analysis.operating.max_rpm" in capsys.readouterr().err

@@ -1,7 +1,8 @@
 """``rotorsim margins RIG [--from-rpm A --to-rpm B --points N]``: loop margins and sensitivity."""
 from __future__ import annotations
 
-from .common import add_output_options, add_set_option, emit_result, finite_float, load_cli_rig, refuse, speed_rpm
+from .common import (add_output_options, add_set_option, any_int, emit_result, finite_float, load_cli_rig, refuse,
+                     speed_rpm)
 from .freq_grid import frequency_grid
 from .speeds import add_range_options, default_points, speed_range
 
@@ -14,7 +15,7 @@ def add_parser(sub) -> None:
     add_range_options(p)
     p.add_argument("--from-hz", type=finite_float, default=1.0, help="lowest frequency of the log search grid, Hz")
     p.add_argument("--to-hz", type=finite_float, default=1.0e4, help="highest frequency of the search grid, Hz")
-    p.add_argument("--freq-points", type=int, default=401, metavar="N",
+    p.add_argument("--freq-points", type=any_int, default=401, metavar="N",
                    help="log-spaced frequencies of the search grid; crossings and peaks are refined "
                         "between them by local solves")
     p.add_argument("--at-rpm", type=speed_rpm, default=None,
@@ -27,7 +28,6 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     from .. import margins
-    from ..budget import check_sweep
 
     rig = load_cli_rig(args)
     default_points(args, rig, cap=61)
@@ -35,10 +35,23 @@ def run(args) -> int:
         raise refuse("--freq-points", args.freq_points, "a whole number of frequencies >= 3")
     if not args.delay_s >= 0:
         raise refuse("--delay-s", args.delay_s, "a delay >= 0 s")
+    # the frequency grid alone first: 1e9 frequencies are refused before they are made
+    _check_grid(rig, 1, args.freq_points, "--points", "command line")
     grid_args = type("G", (), {"from_hz": args.from_hz, "to_hz": args.to_hz, "points": args.freq_points,
                                "spacing": "log"})
     f = frequency_grid(grid_args)
     speeds = speed_range(args, rig, "sweep", fallback_blocks=("campbell", "runup"),
-                         check=lambda n, key, source: check_sweep(rig, n * f.size, key_path=key, source=source))
+                         check=lambda n, key, source: _check_grid(rig, n, f.size, key, source))
     return emit_result(margins(rig, speeds, freq_hz=f, detail_speed_rpm=args.at_rpm,
                                delay_s=float(args.delay_s)), args, "margins")
+
+
+def _check_grid(rig, n_speeds: int, n_freq: int, speed_key: str, source: str) -> None:
+    """The work budget of ``n_speeds`` x ``n_freq`` loop solves, blaming the larger factor
+    (``--freq-points`` or what set the speeds)."""
+    from .. import budget
+    key, value = ("--freq-points", n_freq) if n_freq >= n_speeds else (speed_key, n_speeds)
+    from dataclasses import replace
+    work = budget.sweep_estimate(rig, n_speeds * n_freq)
+    work = replace(work, work=f"margins on {n_speeds} speeds x {n_freq} frequencies ({work.work.split(' x ')[-1]})")
+    budget.require(work, key, value, source)

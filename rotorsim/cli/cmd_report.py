@@ -25,6 +25,7 @@ def run(args) -> int:
     from ..threads import blas_limited
 
     check_out_folder(args.out)
+    _check_order(args)
     rig = load_cli_rig(args)
     with blas_limited():
         result = report(rig, args.min_rpm, args.max_rpm, args.trip_rpm)
@@ -44,3 +45,20 @@ def run(args) -> int:
     else:
         print_text(result.summary())
     return 0
+
+
+def _check_order(args) -> None:
+    """The speeds given on the command line in order, named by their flags (the rig's
+    analysis.operating is judged by report itself, in its own words)."""
+    from ..errors import InputError, Problem
+    problems = []
+    if args.min_rpm is not None and not args.min_rpm > 0:
+        problems.append(Problem("--min-rpm", args.min_rpm, "a minimum operating speed > 0 rpm", "command line"))
+    given = [(f"--{k}-rpm", getattr(args, f"{k}_rpm")) for k in ("min", "max", "trip")]
+    given = [(flag, v) for flag, v in given if v is not None]
+    for (flag_a, a), (flag_b, b) in zip(given, given[1:]):
+        if b < a:
+            problems.append(Problem(flag_b, b, f"a speed >= {flag_a} ({a:g} rpm): {', '.join(f for f, _ in given)} "
+                                    "in increasing order", "command line"))
+    if problems:
+        raise InputError(problems)

@@ -28,6 +28,13 @@ def frequency_grid(args, check=None) -> np.ndarray:
         problems.append(Problem("--from-hz", args.from_hz, "a frequency > 0 Hz for --spacing log (or "
                                 "--spacing linear, which starts at 0)" if args.spacing == "log"
                                 else "a frequency >= 0 Hz", "command line"))
+    from ..budget import MAX_FREQUENCY_HZ
+    for flag, value in (("--from-hz", args.from_hz), ("--to-hz", args.to_hz)):
+        if abs(value) > MAX_FREQUENCY_HZ:
+            problems.append(Problem(flag, value, f"a frequency of at most {MAX_FREQUENCY_HZ:g} Hz (beyond any "
+                                    "sensor's or actuator's bandwidth)", "command line"))
+    if problems:
+        raise InputError(problems)
     if not args.to_hz > args.from_hz:
         problems.append(Problem("--to-hz", args.to_hz, f"a frequency above --from-hz ({args.from_hz:g})",
                                 "command line"))

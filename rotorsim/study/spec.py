@@ -158,7 +158,7 @@ def study_from_dict(data, source: str = "<study>", base: Path | None = None) -> 
                                                                       f"({ANALYSIS_LIST})",
                                                                       required=True) or [])) if c is not None)
     has_dist = any(v.distribution for v in vary)
-    if has_dist and samples is None:
+    if has_dist and samples is None and "samples" not in data:     # a bad value is refused above, once
         ck.add("samples", MISSING, "the number of draws for the distributions (a whole number >= 1)")
     engine = _engine(ck, data.get("engine", {"type": "local"}))
     best = _best(ck, data["best"]) if "best" in data else None
@@ -293,8 +293,9 @@ def _margins_compute(ck: Checker, entry: dict, path: str) -> Compute | None:
         params["points"] = ck.integer(entry, "points", path, ge=2, le=MAX_CASES)
         if None not in (params["from_rpm"], params["to_rpm"]) and not params["to_rpm"] > params["from_rpm"]:
             ck.add(join(path, "to_rpm"), params["to_rpm"], f"a speed above from_rpm ({params['from_rpm']:g})")
-    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0)
-    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0)
+    from ..budget import MAX_FREQUENCY_HZ
+    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0, le=MAX_FREQUENCY_HZ)
+    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0, le=MAX_FREQUENCY_HZ)
     params["freq_points"] = ck.integer(entry, "freq_points", path, default=401, ge=3, le=MAX_CASES)
     params["delay_s"] = ck.number(entry, "delay_s", path, default=0.0, ge=0.0)
     if None not in (params["from_hz"], params["to_hz"]) and not params["to_hz"] > params["from_hz"]:
