@@ -54,9 +54,12 @@ class CriticalSpeedMap:
                                                     for row in self.rig_bearing_criticals_rpm]}
 
     def csv_table(self):
+        """One row per stiffness; an empty cell where the rotor has fewer critical speeds
+        (fewer forward 1X crossings, e.g. the conical mode of a disk with Ip > Id never
+        meets the running speed): never ``nan``, as ``null`` in the JSON."""
         n = self.critical_speeds_rpm.shape[1]
         return (["stiffness_n_per_m"] + [f"critical{m + 1}_rpm" for m in range(n)],
-                [[float(k)] + [float(v) for v in row]
+                [[float(k)] + [None if np.isnan(v) else float(v) for v in row]
                  for k, row in zip(self.stiffness_n_per_m, self.critical_speeds_rpm)])
 
     def summary(self) -> str:
