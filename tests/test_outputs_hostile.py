@@ -167,3 +167,17 @@ def test_an_out_name_beyond_the_file_systems_limit_is_exit_2(tmp_path, capsys):
         err = capsys.readouterr().err
         assert "--out" in err and "bytes" in err
     assert main(["modes", rig, "--out", str(tmp_path / ("c" * 255))]) == 0      # at the limit: fine
+
+
+def test_a_huge_rig_name_is_shortened_in_plots(tmp_path):
+    """Issue 22 item 12: a 100 kB rig name took 32 s to lay out (and a figure metres wide).
+    Titles keep the name's start and what the plot is."""
+    import struct
+    out = tmp_path / "o"
+    assert main(["sweep", _rig(tmp_path, "N" * 100_000), "--points", "20", "--out", str(out)]) == 0
+    png = (out / "sweep.png").read_bytes()
+    width, height = struct.unpack(">II", png[16:24])       # the IHDR chunk
+    assert width < 1500 and height < 1500, (width, height)
+    from rotorsim.plots.base import MAX_LINE_CHARS, shortened
+    title = shortened("N" * 100_000 + ": imbalance response")
+    assert len(title) == MAX_LINE_CHARS and title.endswith(": imbalance response")

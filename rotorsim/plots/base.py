@@ -63,6 +63,32 @@ def plain_texts(fig) -> None:
             continue
         text.set_parse_math(False)
         raw = text.get_text()
-        clean = showable(raw)
+        clean = shortened(showable(raw))
         if clean != raw:
             text.set_text(clean)
+
+
+#: the longest line of a plot text (a title with the rig's name fits about 90 characters);
+#: a 100 kB rig name took 32 s to lay out and made a figure metres wide
+MAX_LINE_CHARS = 90
+MAX_TEXT_LINES = 6
+_TAIL = 34      # kept after the cut: the end of a title says what the plot is
+
+
+def shortened(text: str) -> str:
+    """``text`` with each line cut in its middle to :data:`MAX_LINE_CHARS` (the start, where
+    a title has the rig's name, and the end, which says what the plot shows, are kept) and
+    at most :data:`MAX_TEXT_LINES` lines; each cut is marked with "...".
+
+    Examples
+    --------
+    >>> t = shortened("N" * 1000 + ": imbalance response")
+    >>> len(t), t.endswith("NNN: imbalance response"), "..." in t
+    (90, True, True)
+    """
+    lines = text.split("\n")
+    out = [line if len(line) <= MAX_LINE_CHARS
+           else line[:MAX_LINE_CHARS - _TAIL - 3] + "..." + line[-_TAIL:] for line in lines]
+    if len(out) > MAX_TEXT_LINES:
+        out = out[:MAX_TEXT_LINES - 1] + ["..."]
+    return "\n".join(out)
