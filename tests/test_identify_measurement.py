@@ -103,3 +103,18 @@ def test_many_problems_are_capped(tmp_path):
         read_measurement(path)
     assert len(err.value.problems) == 26
     assert "more problems" in err.value.problems[-1].message()
+
+
+def test_a_phase_beyond_double_precisions_reach_is_refused(tmp_path):
+    """Issue 22 item 12: phases of 1e20 deg (spacing of doubles there: 16384 deg) fitted a wrong
+    model with exit 0.  A large unwrapped phase that doubles still carry is read exactly."""
+    p = tmp_path / "m.csv"
+    p.write_text("freq_hz,mag,phase_deg\n1,1,0\n2,0.9,-10\n3,0.8,1e20\n4,0.7,-30\n")
+    with pytest.raises(InputError) as err:
+        read_measurement(p)
+    (problem,) = err.value.problems
+    assert problem.key_path == "row 4, column phase_deg" and "1e+09 deg" in problem.expected
+    # -3.6e8 deg is -1e6 turns: the same response as 0 deg, to double precision
+    p.write_text("freq_hz,mag,phase_deg\n1,1,-3.6e8\n2,1,0\n")
+    m = read_measurement(p)
+    assert abs(m.response[0] - m.response[1]) < 1e-9

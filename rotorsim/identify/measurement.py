@@ -262,6 +262,14 @@ def parse_measurement(text: str, source: str = "") -> Measurement:
                 f"row {row}, column freq_hz", _num_repr(f),
                 f"a frequency above the previous row's {_num_repr(freq[k - 1])} Hz "
                 "(strictly increasing)", source))
+    if "phase_deg" in names:
+        for k, row in enumerate(rows):
+            ph = values["phase_deg"][k]
+            if math.isfinite(ph) and abs(ph) > MAX_PHASE_DEG:
+                problems.append(Problem(f"row {row}, column phase_deg", _num_repr(ph),
+                                        f"a phase of magnitude at most {MAX_PHASE_DEG:g} deg (beyond it the "
+                                        "phase's rounding in double precision grows past 1e-7 deg; at 1e20 deg "
+                                        "it is 16384 deg, and the fit saw noise)", source))
     if form == "mag":
         for k, row in enumerate(rows):
             if values["mag"][k] <= 0:
@@ -302,6 +310,9 @@ def parse_measurement(text: str, source: str = "") -> Measurement:
 # frequencies a fit can carry: the fit scales s by a geometric-mean frequency and
 # works with powers of it; a subnormal frequency (5e-324) made LAPACK fail
 MIN_FREQ_HZ, MAX_FREQ_HZ = 1e-12, 1e12
+# an unwrapped phase stays far below this (a 1 ms delay at 1 MHz is 3.6e8 deg); a double's
+# spacing at 1e9 is 1.2e-7 deg
+MAX_PHASE_DEG = 1e9
 # magnitudes after scaling: the fit squares them (1e308 overflowed into inf coefficients)
 MIN_MAGNITUDE, MAX_MAGNITUDE = 1e-150, 1e150
 
