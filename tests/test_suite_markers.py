@@ -32,14 +32,16 @@ def test_the_long_cases_are_marked_slow():
         "test_study.py::test_an_interrupted_study_resumes_to_the_same_table",
         "test_study_journal.py::test_two_concurrent_cli_studies_on_one_folder",
         "test_study_broken_pool.py::test_a_worker_killed_mid_study_leaves_the_whole_table",
+        "test_fuzz_physics.py::test_a_larger_slice_in_child_processes",
         "test_study_engines.py::test_a_two_worker_dask_cluster_and_a_process_pool_give_the_local_table",
         "test_tune.py::test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations",
         "test_linearize.py::test_python_control_response_of_the_export_equals_frf",
         "test_report.py::test_report_of_the_avc_rig_has_the_closed_loop_pages",
         "test_report.py::test_report_of_friswell_has_every_section",
     }
-    # the fuzzing's own findings stay in the quick subset
+    # the fuzzing's own findings stay in the quick subset, and so does a slice of the mutator
     assert "test_rig_fuzz.py::test_the_cases_the_fuzzing_found" not in _slow_tests()
+    assert "test_fuzz_physics.py::test_a_deterministic_slice" not in _slow_tests()
 
 
 def test_readme_quickstart_is_two_commands_and_names_the_quick_subset():

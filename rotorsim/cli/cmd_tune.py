@@ -3,7 +3,7 @@ or in one line: ``rotorsim tune RIG --vary controller.kp 0 10 --vary controller.
 --minimize peak[:STATION] --subject-to "least_damping>=0.02" --subject-to "sensitivity_peak<=3"``."""
 from __future__ import annotations
 
-from .common import (add_budget_options, add_set_option, check_out_folder, points, positive_int, print_text,
+from .common import (add_budget_options, add_set_option, any_int, check_out_folder, points, positive_int, print_text,
                      refuse, set_overrides, speed_rpm)
 from .progress import ProgressBar
 
@@ -24,12 +24,12 @@ def add_parser(sub) -> None:
                         '"sensitivity_peak<=3" (the largest peak of the sensitivity over speed), '
                         '"gain_margin>=6" (dB), "phase_margin>=30" (deg), "delay_margin>=1e-4" (s): '
                         "the worst over the loops and speeds of rotorsim margins; repeatable")
-    p.add_argument("--seed", type=int, default=0, help="with --vary: the search's seed")
+    p.add_argument("--seed", type=any_int, default=0, help="with --vary: the search's seed")
     from ..study.tune_spec import SEARCH
     for flag, what in (("popsize", "differential evolution's population per tuned key"),
                        ("maxiter", "differential evolution's generations after the first"),
                        ("refine", "the most evaluations of the local refinement after it, 0 for none")):
-        p.add_argument(f"--{flag}", type=int, default=None, metavar="N",
+        p.add_argument(f"--{flag}", type=any_int, default=None, metavar="N",
                        help=f"with --vary: {what} (default {SEARCH[flag][0]}, as a tune file's search:)")
     p.add_argument("--from-rpm", type=speed_rpm, default=None,
                    help="with --vary: the speed range of the sweep, stability and margins (default: the rig's "
