@@ -43,7 +43,9 @@ _NAMED = re.compile(r": (?:found .+|missing); expected .+|argument [-\w/ ]+: .+|
 
 def base_rig(name: str) -> dict:
     """A shipped rig as plain data (YAML aliases, as the NASA rig's actuators share, unshared)."""
-    return json.loads(json.dumps(yaml.safe_load((ROOT / "rigs" / f"{name}.yaml").read_text()), default=str))
+    from rotorsim.rig.loader import read_rig_data     # the rig reader's YAML: `on:` stays "on"
+    data, _ = read_rig_data(ROOT / "rigs" / f"{name}.yaml")
+    return json.loads(json.dumps(data))
 
 
 def _numeric_leaves(obj, path=()):

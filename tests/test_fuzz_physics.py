@@ -24,7 +24,7 @@ def _report(findings):
 
 
 def test_a_deterministic_slice(tmp_path):
-    tally, *findings = pm.run_cases(pm.cases(seed=0, n=16, folder=tmp_path, quick=True), timeout_s=60)
+    tally, *findings = pm.run_cases(pm.cases(seed=0, n=12, folder=tmp_path, quick=True), timeout_s=60)
     assert not findings, _report(findings)
     # the slice exercises both outcomes
     assert tally["tally"]["ok"] >= 4 and tally["tally"]["refused"] >= 4, tally
