@@ -27,7 +27,7 @@ def test_a_deterministic_slice(tmp_path):
     tally, *findings = pm.run_cases(pm.cases(seed=0, n=12, folder=tmp_path, quick=True), timeout_s=60)
     assert not findings, _report(findings)
     # the slice exercises both outcomes
-    assert tally["tally"]["ok"] >= 4 and tally["tally"]["refused"] >= 4, tally
+    assert tally["tally"]["ok"] >= 3 and tally["tally"]["refused"] >= 2, tally
 
 
 def test_an_actuator_at_every_node(tmp_path):

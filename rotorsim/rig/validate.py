@@ -167,7 +167,7 @@ class Checker:
                 self.add(where, value, f"a number{bounds} that is 0 or of magnitude >= "
                                        f"{SMALLEST_NORMAL:.4g} (a subnormal carries almost no digits)")
             elif x is None and isinstance(value, str):
-                self.add(where, value, f"a number{bounds}{NOT_DECIMAL}")
+                self.add(where, value, f"a finite number{bounds}{NOT_DECIMAL}")
             else:
                 self.add(where, value, f"a finite number{bounds}")
             return None
