@@ -119,3 +119,15 @@ def test_a_dask_scheduler_answers_the_probe():
     with distributed.LocalCluster(n_workers=0, processes=False, dashboard_address=None, protocol="tcp",
                                   host="127.0.0.1") as cluster:
         assert probe(cluster.scheduler_address, 5.0) == cluster.scheduler_address
+
+
+def test_a_study_files_scheduler_is_named_by_its_key(study_file, http_server, capsys):
+    text = study_file.read_text()
+    study_file.write_text(text + "engine: {type: dask, scheduler: 'inproc://x'}\n")
+    assert main(["study", str(study_file)]) == 2
+    assert "engine.scheduler: found 'inproc://x'" in capsys.readouterr().err
+    study_file.write_text(text + f"engine: {{type: dask, scheduler: 'tcp://127.0.0.1:{http_server}'}}\n")
+    from rotorsim.study import study
+    with pytest.raises(InputError) as err:
+        study(study_file, scheduler_timeout_s=0.5)
+    assert err.value.problems[0].key_path == "engine.scheduler"

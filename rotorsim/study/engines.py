@@ -88,11 +88,11 @@ def run_processes(context, work, workers: int, make_pool=_spawn_pool):
                               "fewer --workers or a larger memory)", "study")])
 
 
-def dask_client(scheduler: str | None, timeout_s: float | None = None):
+def dask_client(scheduler: str | None, timeout_s: float | None = None, key: str = "--scheduler"):
     """A client of the Dask scheduler at ``scheduler``; InputError when Dask is missing, the address
     is not one, or no Dask scheduler answers there within ``timeout_s`` (rotorsim/study/scheduler.py)."""
     from .scheduler import DEFAULT_TIMEOUT_S, connect
-    return connect(scheduler, DEFAULT_TIMEOUT_S if timeout_s is None else timeout_s)
+    return connect(scheduler, DEFAULT_TIMEOUT_S if timeout_s is None else timeout_s, key)
 
 
 def run_dask(context, work, client=None, scheduler: str | None = None):

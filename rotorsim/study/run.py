@@ -120,6 +120,7 @@ def _study(spec, out, engine, workers, scheduler, client, resume, progress, batc
         ("dask" if client is not None or scheduler or conf.get("scheduler") else "local")
     if engine not in ENGINES:
         raise InputError([Problem("engine", engine, "one of " + ", ".join(ENGINES), "study")])
+    scheduler_key = "engine.scheduler" if not scheduler and conf.get("scheduler") else "--scheduler"
     scheduler = scheduler or conf.get("scheduler")
     base, _ = read_rig_data(spec.rig)
     base_rig = rotorsim.load_rig(spec.rig)      # the base must stand on its own
@@ -128,7 +129,7 @@ def _study(spec, out, engine, workers, scheduler, client, resume, progress, batc
         raise InputError([Problem("vary", n, f"at most {MAX_CASES} cases", spec.source)])
     if engine == "dask" and client is None:
         from .engines import dask_client
-        client = dask_client(scheduler, scheduler_timeout_s)
+        client = dask_client(scheduler, scheduler_timeout_s, scheduler_key)
         own_client = True
     else:
         own_client = False

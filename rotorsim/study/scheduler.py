@@ -32,11 +32,11 @@ _ADDRESS = re.compile(rf"(?:(tcp|tls)://)?({_HOST}):([0-9]{{1,5}})/?", re.ASCII)
 _HANDSHAKE = b"pickle-protocol"        # a key of the scheduler's handshake map
 
 
-def _refuse(address, expected: str) -> InputError:
-    return InputError([Problem("--scheduler", address, expected, "study")])
+def _refuse(address, expected: str, key: str = "--scheduler") -> InputError:
+    return InputError([Problem(key, address, expected, "study")])
 
 
-def parse_address(address) -> tuple[str, str, int]:
+def parse_address(address, key: str = "--scheduler") -> tuple[str, str, int]:
     """``(scheme, host, port)`` of a scheduler address, or :class:`InputError` at ``--scheduler``.
 
     Examples
@@ -51,7 +51,7 @@ def parse_address(address) -> tuple[str, str, int]:
         found = address.split("://", 1)[0] + "://" if isinstance(address, str) and "://" in address else None
         why = f" (a scheduler at {found} is not reachable from here)" if found and found != "tcp://" \
             and found != "tls://" else ""
-        raise _refuse(address, ADDRESS_RULE + why)
+        raise _refuse(address, ADDRESS_RULE + why, key)
     return m.group(1) or "tcp", m.group(2).strip("[]"), int(m.group(3))
 
 
@@ -60,18 +60,19 @@ def _shown(data: bytes) -> str:
     return repr(text) + ("..." if len(data) > 60 else "")
 
 
-def probe(address, timeout_s: float = DEFAULT_TIMEOUT_S) -> str:
+def probe(address, timeout_s: float = DEFAULT_TIMEOUT_S, key: str = "--scheduler") -> str:
     """Check that a Dask scheduler answers at ``address`` within ``timeout_s``; the address
-    to give the client (``tcp://`` added).  :class:`InputError` at ``--scheduler`` otherwise."""
-    scheme, host, port = parse_address(address)
+    to give the client (``tcp://`` added).  :class:`InputError` at ``key`` otherwise."""
+    scheme, host, port = parse_address(address, key)
+    refuse = lambda expected: _refuse(address, expected, key)   # noqa: E731
     start = time.monotonic()
     try:
         sock = socket.create_connection((host, port), timeout=timeout_s)
     except socket.timeout:
-        raise _refuse(address, f"a reachable Dask scheduler (no connection within {timeout_s:g} s; "
+        raise refuse(f"a reachable Dask scheduler (no connection within {timeout_s:g} s; "
                                "--scheduler-timeout-s sets the wait)") from None
     except OSError as err:
-        raise _refuse(address, f"a reachable Dask scheduler ({err.strerror or err})") from None
+        raise refuse(f"a reachable Dask scheduler ({err.strerror or err})") from None
     data = b""
     try:
         if scheme == "tls":
@@ -83,37 +84,38 @@ def probe(address, timeout_s: float = DEFAULT_TIMEOUT_S) -> str:
             sock.settimeout(left)
             chunk = sock.recv(4096)
             if not chunk:
-                raise _refuse(address, "a Dask scheduler (the server there closed the connection "
+                raise refuse("a Dask scheduler (the server there closed the connection "
                                        + (f"after sending {_shown(data)})" if data else "without a word)"))
             data += chunk
     except socket.timeout:
         what = f"sent {_shown(data)} and then nothing" if data else "accepted the connection but sent nothing"
-        raise _refuse(address, f"a Dask scheduler (the server there {what} within {timeout_s:g} s: a Dask "
+        raise refuse(f"a Dask scheduler (the server there {what} within {timeout_s:g} s: a Dask "
                                "scheduler sends its handshake at once; an HTTP server, such as the "
                                "dashboard's port, waits for a request; --scheduler-timeout-s sets the wait)") from None
     except OSError as err:
-        raise _refuse(address, f"a Dask scheduler (the connection failed: {err.strerror or err})") from None
+        raise refuse(f"a Dask scheduler (the connection failed: {err.strerror or err})") from None
     finally:
         sock.close()
     if _HANDSHAKE not in data:
-        raise _refuse(address, f"a Dask scheduler (the server there answered {_shown(data)}, not a Dask handshake)")
+        raise refuse(f"a Dask scheduler (the server there answered {_shown(data)}, not a Dask handshake)")
     return f"{scheme}://{address.split('://')[-1]}"
 
 
-def connect(address, timeout_s: float = DEFAULT_TIMEOUT_S):
-    """A ``dask.distributed.Client`` of the scheduler at ``address``, after :func:`probe`."""
+def connect(address, timeout_s: float = DEFAULT_TIMEOUT_S, key: str = "--scheduler"):
+    """A ``dask.distributed.Client`` of the scheduler at ``address``, after :func:`probe`
+    (``key``: what gave the address, named in a refusal: ``--scheduler`` or ``engine.scheduler``)."""
     try:
         from dask.distributed import Client
     except ImportError:
         raise InputError([Problem("engine", "dask", "dask.distributed installed (pip install "
                                   "'rotorsim[dask]')", "study")]) from None
     if not address:
-        raise _refuse(None, "the address of a running Dask scheduler (tcp://HOST:PORT) for the dask engine")
+        raise _refuse(None, "the address of a running Dask scheduler (tcp://HOST:PORT) for the dask engine", key)
     if not (isinstance(timeout_s, (int, float)) and 0 < timeout_s <= 3600):
         raise InputError([Problem("--scheduler-timeout-s", timeout_s, "a wait of more than 0 and at most "
                                   "3600 s", "study")])
-    target = probe(address, timeout_s)
+    target = probe(address, timeout_s, key)
     try:
         return Client(target, timeout=f"{timeout_s}s")
     except (OSError, TimeoutError) as err:
-        raise _refuse(address, f"a reachable Dask scheduler ({err})") from None
+        raise _refuse(address, f"a reachable Dask scheduler ({err})", key) from None

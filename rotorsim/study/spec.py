@@ -314,6 +314,13 @@ def _engine(ck: Checker, value) -> dict:
     workers = ck.integer(value, "workers", "engine", default=None, ge=1, le=4096)
     batch = ck.integer(value, "batch", "engine", default=None, ge=1, le=MAX_CASES)
     scheduler = ck.text(value, "scheduler", "engine", default=None, what="a Dask scheduler address (tcp://HOST:PORT)")
+    if scheduler is not None:         # the address's form here; who answers there when the study runs
+        from .scheduler import parse_address
+        try:
+            parse_address(scheduler, "engine.scheduler")
+        except InputError as err:
+            ck.add("engine.scheduler", scheduler, err.problems[0].expected)
+            scheduler = None
     return {"type": kind, "workers": workers, "scheduler": scheduler, "batch": batch}
 
 
