@@ -96,7 +96,7 @@ def test_resume_validates_every_row(spec, tmp_path):
     result, said = _resume(spec, out)
     assert result.rows == fresh.rows and len(result.rows) == N
     assert (out / "cases.csv").read_bytes() == (tmp_path / "fresh" / "cases.csv").read_bytes()
-    assert len(said) == 1 and f"computing again {len(bad) + len(shapes)} (" in said[0], said
+    assert len(said) == 1 and f"--resume: {len(bad) + len(shapes)} (" in said[0], said
     assert "outside 0..23" in said[0] and "not a finite number" in said[0]
 
 
@@ -194,3 +194,20 @@ def test_two_concurrent_cli_studies_on_one_folder(tmp_path):
     csv = (tmp_path / "out" / "cases.csv").read_text().splitlines()
     assert len(csv) == 3 and csv[1].split(",")[1] in ("40000000.0", "400000000.0")
     assert not (tmp_path / "out" / LOCK_NAME).exists()
+
+
+def test_the_cli_says_how_many_rows_it_computes_again(spec, tmp_path, capsys):
+    import yaml
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump({
+        "rig": "base.yaml", "vary": [{"key": "bearings[0].kxx", "range": {"from": 1e7, "to": 5e7, "points": N}}],
+        "compute": [{"analysis": "modes", "speed_rpm": 0, "count": 2}]}))
+    from rotorsim.study import load_study
+    out = tmp_path / "cut"
+    head, rows = _interrupted(load_study(tmp_path / "s.yaml"), out)
+    with open(out / JOURNAL, "ab") as fh:
+        fh.write(b'{"check": "0", "row": {"case": 99}}\n\x00\x00\n')
+    assert main(["study", str(tmp_path / "s.yaml"), "--out", str(out), "--resume"]) == 0
+    err = capsys.readouterr().err
+    assert "rotorsim: warning: --resume: 2 (" in err
+    assert f"did not validate and are not used; kept {len(rows)} rows of {N} cases, computing the other" in err
+    assert len((out / "cases.csv").read_text().splitlines()) == N + 1

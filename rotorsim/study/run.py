@@ -144,8 +144,9 @@ def _study(spec, out, engine, workers, scheduler, client, resume, progress, batc
                                                    resume, cases=dict(todo))
         done = dict(journal.done) if journal else {}
         if journal and journal.rejected:
-            warnings.warn(f"--resume: kept {len(done)} journalled rows of {n}; computing again "
-                          f"{journal.rejected_text()} rows that did not validate", stacklevel=2)
+            warnings.warn(f"--resume: {journal.rejected_text()} journal rows did not validate and are not "
+                          f"used; kept {len(done)} rows of {n} cases, computing the other {n - len(done)}",
+                          stacklevel=2)
         work = batches([c for c in todo if c[0] not in done], n_workers, batch_size or conf.get("batch"))
         runner = {"local": lambda: run_local(context, work),
                   "processes": lambda: run_processes(context, work, n_workers),
