@@ -165,3 +165,13 @@ def test_study_of_a_rig_written_back_by_pyyaml(tmp_path):
                     "compute:\n  - {analysis: modes, speed_rpm: 0, count: 2}\n")
     result = study(path, out=tmp_path / "out")
     assert [r["status"] for r in result.rows] == ["ok", "ok"]
+
+
+def test_a_5000_digit_number_is_refused_by_key_not_by_pythons_int_limit(tmp_path, capsys):
+    # Python refuses int() of more than 4300 digits (ValueError): the reader makes it inf
+    path = tmp_path / "r.yaml"
+    path.write_text(_rig_text("kxx: 5.0e7", "kxx: " + "9" * 5000))
+    assert main(["check", str(path)]) == 2
+    assert "bearings[0].kxx" in capsys.readouterr().err
+    assert main(["modes", str(HOUSING), "--set", "bearings[0].kxx=" + "9" * 5000]) == 2
+    assert "bearings[0].kxx" in capsys.readouterr().err

@@ -74,8 +74,10 @@ class _RigYamlLoader(yaml.SafeLoader):
             self._depth -= 1
 
     def construct_decimal_int(self, node):
-        # SafeLoader's int constructor reads a leading 0 as octal (010 -> 8)
-        return int(self.construct_scalar(node), 10)
+        # SafeLoader's int constructor reads a leading 0 as octal (010 -> 8); beyond 400
+        # digits (past any double) Python refuses int() at 4300, so the float, inf, it is
+        text = self.construct_scalar(node)
+        return int(text, 10) if len(text) <= 400 else float(text)
 
 
 _INT_TAG, _FLOAT_TAG, _STR_TAG = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
