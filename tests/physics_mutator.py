@@ -169,8 +169,17 @@ def bearing_mass(rng, rig):
     return "bearing mass " + ", ".join(f"{k}" for k in ("mxx", "myy", "mxy", "myx") if k in b)
 
 
+def number_text(rng, rig):
+    """A number written in a form the grammar refuses (as a user types it; YAML then keeps a string)."""
+    leaves = list(_numeric_leaves(rig))
+    path, _ = rng.choice(leaves)
+    text = rng.choice(["0x10", "0b101", "1_000", "1:00", "1,5", "\u0661\u0660", "9" * 500, ".nan", "1e999"])
+    _set(rig, path, text)
+    return f"{'.'.join(map(str, path))} = {text[:12]!r}"
+
+
 MUTATIONS = (scale_by_decades, unit_swap, anisotropy, actuator_at_node, digital_controller, coarse_mesh,
-             heavy_disk, bearing_mass)
+             heavy_disk, bearing_mass, number_text)
 
 
 def mutated_rig(rng, name=None):
@@ -215,6 +224,7 @@ def random_study(rng) -> tuple[dict, dict]:
         kind = rng.choice(["values", "range", "distribution", "values"])
         if kind == "values":
             vary.append({"key": key, "values": rng.choice([[1e6, 2e7], [0.5, 5.0], ["0x10", 3.0], [True], [-1.0, 1e300],
+                                                          [[1.0, 2.0], 3.0],
                                                           [4, 40], [1e-300]])})
         elif kind == "range":
             vary.append({"key": key, "range": {"from": rng.choice([0.0, 1e6, -5.0]), "to": rng.choice([1e7, 10.0]),

@@ -71,3 +71,18 @@ def test_a_larger_slice_in_child_processes(tmp_path, seed):
     tally, *findings = json.loads(run.stdout)
     assert not findings, _report(findings)
     assert tally["tally"]["ok"] + tally["tally"]["refused"] == 100
+
+
+@pytest.mark.parametrize("values", [["0x10", 3.0], [[1.0, 2.0], 3.0], [True, 3.0]])
+def test_what_the_mutator_found_a_two_key_study_with_non_numbers(tmp_path, values):
+    """Found by the slow slice (seed 1): two varied keys, one with a value the rig refuses
+    ("0x10"), made study.png sort text against floats (TypeError, exit 1).  Such a study is
+    plotted as the scatter, its refused cases left out."""
+    from rotorsim.cli import main
+    (tmp_path / "base.yaml").write_text(yaml.safe_dump(pm.base_rig("nasa_lewis_avc")))
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump({
+        "rig": "base.yaml", "vary": [{"key": "controller.kd", "values": values},
+                                     {"key": "bearings[1].kyy", "values": [2.0e7, 3.0e7]}],
+        "compute": [{"analysis": "modes", "speed_rpm": 0, "count": 2}]}))
+    assert main(["study", str(tmp_path / "s.yaml"), "--out", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "study.png").read_bytes()[:4] == b"\x89PNG"

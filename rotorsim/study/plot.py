@@ -33,6 +33,11 @@ def _values(result, name):
 def _is_grid(result) -> bool:
     if len(result.varied) != 2:
         return False
+    # a map needs numbers on both axes: a varied value that is text ("0x10", refused per case),
+    # a list or a boolean is plotted as the scatter's gap instead of failing to sort
+    if not all(isinstance(r[k], (int, float)) and not isinstance(r[k], bool)
+               for r in result.rows for k in result.varied):
+        return False
     a, b = (np.array([r[k] for r in result.rows], dtype=object) for k in result.varied)
     return len({(x, y) for x, y in zip(a, b)}) == len(result.rows) == len(set(a)) * len(set(b))
 

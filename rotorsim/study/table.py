@@ -18,8 +18,11 @@ def cell(value) -> str:
         return "true" if value else "false"
     if isinstance(value, float):
         return repr(value)
-    if isinstance(value, list):
+    if isinstance(value, list) and all(isinstance(p, list) and len(p) == 2 for p in value):
         return ";".join(f"{a!r}..{b!r}" for a, b in value)
+    if isinstance(value, (list, dict)):     # a varied value that is a list (the rig refuses it per case)
+        import json
+        return json.dumps(value)
     return str(value)
 
 
