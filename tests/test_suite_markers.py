@@ -31,6 +31,9 @@ def test_the_long_cases_are_marked_slow():
         "test_runup_reference.py::test_runup_with_spin_acceleration_matches_full_reference",
         "test_runup_spin_acceleration.py::test_the_ross_runup_matches_an_independent_integration_with_ross_ksdt",
         "test_study.py::test_an_interrupted_study_resumes_to_the_same_table",
+        "test_study_journal.py::test_two_concurrent_cli_studies_on_one_folder",
+        "test_study_broken_pool.py::test_a_worker_killed_mid_study_leaves_the_whole_table",
+        "test_fuzz_physics.py::test_a_larger_slice_in_child_processes",
         "test_study_engines.py::test_a_two_worker_dask_cluster_and_a_process_pool_give_the_local_table",
         "test_tune.py::test_tune_reaches_a_dense_grids_best_within_1_percent_with_10x_fewer_evaluations",
         "test_tune_docs.py::test_the_docs_tune_command_runs_and_finds_a_feasible_best",
@@ -40,8 +43,9 @@ def test_the_long_cases_are_marked_slow():
         "test_study_margins.py::test_the_one_line_tune_with_a_sensitivity_peak_constraint_runs_end_to_end",
         "test_rig_fuzz.py::test_a_large_speed_table_checks_fast",
     }
-    # the fuzzing's own findings stay in the quick subset
+    # the fuzzing's own findings stay in the quick subset, and so does a slice of the mutator
     assert "test_rig_fuzz.py::test_the_cases_the_fuzzing_found" not in _slow_tests()
+    assert "test_fuzz_physics.py::test_a_deterministic_slice" not in _slow_tests()
 
 
 def test_readme_quickstart_is_two_commands_and_names_the_quick_subset():

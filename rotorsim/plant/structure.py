@@ -8,7 +8,7 @@ import numpy as np
 from ..errors import InputError, Problem
 from ..fe.assembly import RPM, GlobalMatrices, assemble, restrict_to_free
 from ..model.model import Layout
-from .conditioning import refuse_ill_conditioned
+from .conditioning import refuse_ill_conditioned, refuse_indefinite_mass
 
 __all__ = ["RPM", "Structure", "assemble_structure"]
 
@@ -42,9 +42,19 @@ class Structure:
         return self.free_index[x], self.free_index[y]
 
     def pairs(self) -> tuple[np.ndarray, np.ndarray]:
-        """Free indices of (x, y) pairs where both are free: for whirl and normalization."""
+        """Free indices of (x, y) pairs where both are free: for whirl and normalization.
+
+        Raises :class:`InputError` when there is none: every node is held by a support
+        (one shaft element between two supports), so a mode has no lateral motion at
+        any node to normalize, to classify as forward or backward or to plot.
+        """
         x, y = self.node_translations()
         ok = (x >= 0) & (y >= 0)
+        if not np.any(ok):
+            raise InputError([Problem("supports", f"supports holding all {ok.size} nodes of the mesh in x or y",
+                                      "at least one node whose lateral motion (x and y) is free, for modes: "
+                                      "with one shaft element between two supports every node is held; give "
+                                      "the section more elements (shaft[i].elements >= 2)", "")])
         return x[ok], y[ok]
 
     def expand(self, q: np.ndarray) -> np.ndarray:
@@ -85,6 +95,7 @@ def assemble_structure(layout: Layout, elements, name: str = "", source: str = "
     mats, free = restrict_to_free(assemble(layout, elements))
     _refuse_non_finite(mats, name, source)
     refuse_ill_conditioned(layout, elements, mats, free, source)
+    refuse_indefinite_mass(layout, elements, mats, free, source)
     free_index = -np.ones(layout.n_dof, dtype=np.int64)
     free_index[free] = np.arange(free.size)
     return Structure(layout=layout, elements=tuple(elements), mats=mats, free=free, free_index=free_index)

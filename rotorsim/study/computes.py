@@ -218,8 +218,8 @@ def _margins_entry(ck, entry: dict, path: str) -> dict | None:
         params["points"] = ck.integer(entry, "points", path, ge=2, le=MAX_CASES)
         if None not in (params["from_rpm"], params["to_rpm"]) and not params["to_rpm"] > params["from_rpm"]:
             ck.add(join(path, "to_rpm"), params["to_rpm"], f"a speed above from_rpm ({params['from_rpm']:g})")
-    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0)
-    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0)
+    params["from_hz"] = ck.number(entry, "from_hz", path, default=1.0, gt=0.0, le=budget.MAX_FREQUENCY_HZ)
+    params["to_hz"] = ck.number(entry, "to_hz", path, default=1.0e4, gt=0.0, le=budget.MAX_FREQUENCY_HZ)
     params["freq_points"] = ck.integer(entry, "freq_points", path, default=401, ge=3, le=MAX_CASES)
     params["delay_s"] = ck.number(entry, "delay_s", path, default=0.0, ge=0.0)
     if None not in (params["from_hz"], params["to_hz"]) and not params["to_hz"] > params["from_hz"]:

@@ -12,7 +12,8 @@ from .engines import batches, dask_workers, default_workers, run_dask, run_local
 from .result import StudyResult
 from .sampling import case_count, cases
 from .spec import MAX_CASES, ENGINES, StudySpec, constraint_number, load_study
-from .table import Journal, fingerprint
+from .journal import Journal, fingerprint
+from .lock import FolderLock
 
 
 def case_estimate(plant, compute) -> budget.Estimate:
@@ -50,7 +51,8 @@ def _best(rows, best):
 
 
 def study(spec, out=None, engine: str | None = None, workers: int | None = None, scheduler: str | None = None,
-          client=None, resume: bool = False, progress=None, batch_size: int | None = None) -> StudyResult:
+          client=None, resume: bool = False, progress=None, batch_size: int | None = None,
+          scheduler_timeout_s: float | None = None) -> StudyResult:
     """Run a study: every case's rig built once, every compute run on it, one row per case.
 
     Parameters
@@ -67,15 +69,36 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         Processes of the ``processes`` engine (default: the cores).
     scheduler, client
         The Dask scheduler's address, or a ``dask.distributed.Client``.
+    scheduler_timeout_s : float, optional
+        How long to wait for the scheduler to answer (default 10 s, rotorsim/study/scheduler.py).
     resume : bool
-        Keep the rows journalled in ``out`` by an interrupted run of the same study.
+        Keep the rows journalled in ``out`` by an interrupted run of the same study: each
+        row is validated (rotorsim/study/journal.py) and the ones that do not are
+        computed again (a warning says how many and why).
     progress : callable, optional
         ``progress(fraction)`` after each batch.
 
     Returns
     -------
     StudyResult
+
+    Raises
+    ------
+    InputError
+        Also when another live run holds ``out`` (rotorsim/study/lock.py).
     """
+    if out is None:
+        return _study(spec, None, engine, workers, scheduler, client, resume, progress, batch_size,
+                      scheduler_timeout_s)
+    with FolderLock(out, "--out"):
+        return _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size,
+                      scheduler_timeout_s)
+
+
+def _study(spec, out, engine, workers, scheduler, client, resume, progress, batch_size,
+           scheduler_timeout_s) -> StudyResult:
+    import warnings
+
     from ..plant import build
     from ..rig import load_rig
     from ..rig.loader import read_rig_data
@@ -86,6 +109,7 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         ("dask" if client is not None or scheduler or conf.get("scheduler") else "local")
     if engine not in ENGINES:
         raise InputError([Problem("engine", engine, "one of " + ", ".join(ENGINES), "study")])
+    scheduler_key = "engine.scheduler" if not scheduler and conf.get("scheduler") else "--scheduler"
     scheduler = scheduler or conf.get("scheduler")
     base, _ = read_rig_data(spec.rig)
     base_rig = load_rig(spec.rig)      # the base must stand on its own
@@ -94,7 +118,7 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         raise InputError([Problem("vary", n, f"at most {MAX_CASES} cases", spec.source)])
     if engine == "dask" and client is None:
         from .engines import dask_client
-        client = dask_client(scheduler)
+        client = dask_client(scheduler, scheduler_timeout_s, scheduler_key)
         own_client = True
     else:
         own_client = False
@@ -110,8 +134,13 @@ def study(spec, out=None, engine: str | None = None, workers: int | None = None,
         check_study_budget(spec, plant, n, n_workers)
         todo = list(enumerate(cases(spec)))
         context = CaseContext(base=base, source=str(spec.rig), compute=spec.compute)
-        journal = None if out is None else Journal(out, fingerprint(base, [v for _, v in todo], spec.compute), resume)
+        journal = None if out is None else Journal(out, fingerprint(base, [v for _, v in todo], spec.compute),
+                                                   resume, cases=dict(todo))
         done = dict(journal.done) if journal else {}
+        if journal and journal.rejected:
+            warnings.warn(f"--resume: {journal.rejected_text()} journal rows did not validate and are not "
+                          f"used; kept {len(done)} rows of {n} cases, computing the other {n - len(done)}",
+                          stacklevel=2)
         work = batches([c for c in todo if c[0] not in done], n_workers, batch_size or conf.get("batch"))
         runner = {"local": lambda: run_local(context, work),
                   "processes": lambda: run_processes(context, work, n_workers),

@@ -149,7 +149,7 @@ def study_from_dict(data, source: str = "<study>", base: Path | None = None) -> 
                                                                       f"({ANALYSIS_LIST})",
                                                                       required=True) or [])) if c is not None)
     has_dist = any(v.distribution for v in vary)
-    if has_dist and samples is None:
+    if has_dist and samples is None and "samples" not in data:     # a bad value is refused above, once
         ck.add("samples", MISSING, "the number of draws for the distributions (a whole number >= 1)")
     engine = _engine(ck, data.get("engine", {"type": "local"}))
     best = _best(ck, data["best"]) if "best" in data else None
@@ -277,6 +277,13 @@ def _engine(ck: Checker, value) -> dict:
     workers = ck.integer(value, "workers", "engine", default=None, ge=1, le=4096)
     batch = ck.integer(value, "batch", "engine", default=None, ge=1, le=MAX_CASES)
     scheduler = ck.text(value, "scheduler", "engine", default=None, what="a Dask scheduler address (tcp://HOST:PORT)")
+    if scheduler is not None:         # the address's form here; who answers there when the study runs
+        from .scheduler import parse_address
+        try:
+            parse_address(scheduler, "engine.scheduler")
+        except InputError as err:
+            ck.add("engine.scheduler", scheduler, err.problems[0].expected)
+            scheduler = None
     return {"type": kind, "workers": workers, "scheduler": scheduler, "batch": batch}
 
 
