@@ -49,4 +49,5 @@ def test_margins_blames_freq_points_and_refuses_before_allocating(capsys):
 def test_report_speeds_out_of_order_name_the_flags(capsys):
     assert main(["report", HOUSING, "--min-rpm", "9000", "--max-rpm", "3000"]) == 2
     err = capsys.readouterr().err
-    assert "--max-rpm" in err and "analysis.operating" not in err and "trip" not in err
+    # the two flags out of order are named; no rig key, and no trip speed was given: none is named
+    assert "--max-rpm" in err and "analysis.operating" not in err and "not given" not in err

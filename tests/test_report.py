@@ -108,7 +108,7 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
     err = capsys.readouterr().err
     # the flags given are named, not a rig key, and the trip speed defaulted says so
     assert "--min-rpm and --max-rpm" in err and "0 < min_rpm <= max_rpm <= trip_rpm" in err
-    assert "analysis.operating" not in err and "trip_rpm (not given: --max-rpm) = 2000" in err
+    assert "analysis.operating" not in err and "not given" not in err   # no trip speed was given: none named
     assert main(["report", str(rig), "--min-rpm", "1000", "--max-rpm", "3000", "--trip-rpm", "2000"]) == 2
     assert "--max-rpm and --trip-rpm" in capsys.readouterr().err
     bad = _friswell(tmp_path, {"operating": {"min_rpm": 100, "max_rpm": 50}})

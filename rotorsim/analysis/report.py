@@ -173,8 +173,8 @@ def operating_range(rig, min_rpm=None, max_rpm=None, trip_rpm=None) -> dict:
                                   "max_rpm, trip_rpm} in the rig, or --min-rpm --max-rpm [--trip-rpm]", rig.source)])
     lo, hi, trip = given["min_rpm"], given["max_rpm"], given["trip_rpm"]
     if not 0 < lo <= hi <= trip:
-        names = ", ".join(f"{where[k]} = {given[k]:g}" for k in ("min_rpm", "max_rpm", "trip_rpm"))
         pair = ("min_rpm", "max_rpm") if not 0 < lo <= hi else ("max_rpm", "trip_rpm")
+        names = ", ".join(f"{where[k]} = {given[k]:g}" for k in pair)   # only the two out of order
         keys = " and ".join(dict.fromkeys(where[k].split(" (")[0] for k in pair))
         raise InputError([Problem(keys, names, "0 < min_rpm <= max_rpm <= trip_rpm (minimum, maximum continuous "
                                   "and trip speed)", rig.source)])
