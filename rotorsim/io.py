@@ -70,6 +70,17 @@ def png_bytes(fig, dpi: int = 120) -> bytes:
     return buf.getvalue()
 
 
+def svg_bytes(fig) -> bytes:
+    """The figure as SVG (text kept as text, so it can be searched and edited)."""
+    import matplotlib
+    from .plots.base import plain_texts
+    plain_texts(fig)
+    buf = io.BytesIO()
+    with matplotlib.rc_context({"svg.fonttype": "none"}):
+        fig.savefig(buf, format="svg", bbox_inches="tight")
+    return buf.getvalue()
+
+
 def plot_png(result) -> bytes:
     """``result.plot()`` as PNG bytes, the figure closed afterwards (also when rendering fails)."""
     import matplotlib.pyplot as plt

@@ -62,6 +62,7 @@ ANALYSES = (
     Analysis("reduce_rotor", _A + "reduction:reduce_rotor", _A + "reduction:ReducedRotor"),
     Analysis("bearing_table", _A + "bearing_table:bearing_table", _A + "bearing_table:BearingTableResult",
              "bearing"),
+    Analysis("draw", _A + "drawing:draw", _A + "drawing:Drawing", "draw"),
 )
 NAMES = tuple(a.name for a in ANALYSES)
 #: subcommands that run no analysis of the registry (files, plug-ins, the paper, studies)

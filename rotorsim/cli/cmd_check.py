@@ -188,4 +188,5 @@ def run(args) -> int:
     for w in data["unit_warnings"]:
         warnings.warn(w + " (the rig is accepted as written)", RuntimeWarning)
     print("\n".join(_stability_lines(data, args.rig)))
+    print(f"  look at the model as built (to scale, PNG and SVG): rotorsim draw {args.rig} --out DIR")
     return 0
