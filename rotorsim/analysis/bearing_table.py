@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError, Problem
+from ..results_repr import NotebookDisplay
 
 #: the columns, in order (JSON keys and CSV header)
 COLUMNS = ("speed_rpm", "eccentricity_ratio", "attitude_angle_deg", "sommerfeld", "min_film_m",
@@ -16,7 +17,7 @@ UNITS = {"kxx": "N/m", "cxx": "N s/m"}
 
 
 @dataclass(frozen=True)
-class BearingTableResult:
+class BearingTableResult(NotebookDisplay):
     """The table of one plain journal bearing (``columns``: name -> array over speed).
 
     ``flow_m3_per_s`` is the side leakage, the axial flow ``-h^3 / (12 mu) dp/dz`` out

@@ -20,10 +20,11 @@ from ..fe.banded import band_to_sparse
 from ..fe.assembly import RPM
 from ..plant import as_plant
 from .eigen import lowest_oscillatory
+from ..results_repr import NotebookDisplay
 
 
 @dataclass
-class ReducedRotor:
+class ReducedRotor(NotebookDisplay):
     T: np.ndarray                 # (n_free, r)
     K0: np.ndarray                # speed-independent stiffness, (r, r)
     C0: np.ndarray

@@ -16,10 +16,11 @@ from .. import budget
 from ..errors import InputError, Problem
 from ..plant import as_plant
 from ..plant.frequency import frequency_response as _plant_response
+from ..results_repr import NotebookDisplay
 
 
 @dataclass
-class FrequencyResponse:
+class FrequencyResponse(NotebookDisplay):
     """``output / input`` at each frequency (complex), units per the port names."""
 
     speed_rpm: float

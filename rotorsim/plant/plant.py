@@ -15,10 +15,11 @@ from ..errors import InputError, Problem
 from .ports import Signal, parse_input, parse_output
 from .stations import Probe, shaft_probe, station_probe
 from .structure import Structure
+from ..results_repr import NotebookDisplay
 
 
 @dataclass(frozen=True, eq=False)
-class Plant:
+class Plant(NotebookDisplay):
     """The rotor structure and its blocks, with named inputs and outputs: what every query takes.
 
     Made by :func:`rotorsim.build` from a rig (the one reader of the rig): ``structure``
@@ -58,6 +59,8 @@ class Plant:
     # what of the rig made the structure and `derived` (build.rotor_parts): a plant of a
     # rig with equal parts is the same rotor, whatever its controller and actuator models
     rotor_parts: tuple = field(default=(), repr=False, compare=False)
+    # in a notebook a plant shows its drawing (results_repr.NotebookDisplay)
+    _display_figure = "rotorsim.analysis.drawing:draw"
 
     # -- the switch ---------------------------------------------------------------------------
     @property
