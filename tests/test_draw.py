@@ -181,3 +181,18 @@ def test_check_points_at_draw(capsys):
     assert main(["check", "rigs/friswell_5_9_1.yaml"]) == 0
     lines = [ln for ln in capsys.readouterr().out.splitlines() if "rotorsim draw" in ln]
     assert len(lines) == 1 and "rigs/friswell_5_9_1.yaml" in lines[0]
+
+
+def test_the_report_shows_the_drawing_after_its_title_page():
+    import yaml as _yaml
+    from rotorsim.analysis.report import report
+    from rotorsim.plots.report_pages import pages
+    from rotorsim.rig import rig_from_dict
+    data = _yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data["analysis"].update(operating={"min_rpm": 1000, "max_rpm": 2000, "trip_rpm": 2100})
+    with pytest.warns(RuntimeWarning):      # the undamped rotor's peaks (the report says so)
+        figs = pages(report(rig_from_dict(data, source="<friswell>")))
+    drawn = _gid(figs[1], "disk:")
+    assert sorted(drawn) == ["disk:d1", "disk:d2"] and "rotorsim draw" in figs[1].axes[0].get_title()
+    for f in figs:
+        plt.close(f)

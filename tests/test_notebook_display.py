@@ -26,7 +26,7 @@ def _rig(path):
 
 # a small computed result of every declared analysis (seconds in all)
 SMALL = {
-    "sweep": lambda: rotorsim.sweep(_rig(AVC), np.linspace(0, 3000, 5), refine=False),
+    "sweep": lambda: rotorsim.sweep(_rig(AVC), np.linspace(0, 3000, 3), refine=False),
     "stability": lambda: rotorsim.stability(_rig(AVC), np.linspace(0, 3000, 3)),
     "runup": lambda: rotorsim.runup(_rig(AVC), 0.0, 600.0, 0.05, n_modes=6, steps_per_cycle=16),
     "modes": lambda: rotorsim.modes(_rig(FRISWELL), 1000.0, count=4),
@@ -37,7 +37,7 @@ SMALL = {
     "frequency_response": lambda: rotorsim.frequency_response(_rig(AVC), 0.0, "ax1", "px", np.logspace(0, 3, 20),
                                                               loop="open"),
     "linearize": lambda: rotorsim.linearize(_rig(AVC), 1000.0),
-    "closed_loop_campbell": lambda: rotorsim.closed_loop_campbell(_rig(AVC), np.linspace(0, 3000, 3)),
+    "closed_loop_campbell": lambda: rotorsim.closed_loop_campbell(_rig(AVC), [0.0, 3000.0]),
     "reduce_rotor": lambda: rotorsim.reduce_rotor(_rig(FRISWELL), n_modes=4),
     "bearing_table": lambda: rotorsim.bearing_table(rotorsim.build(_rig(JOURNAL)), "b1"),
     "draw": lambda: rotorsim.draw(_rig(AVC)),

@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import InputError, Problem
 from ..plant import as_plant
 from . import api617
+from .drawing import draw
 from .report_loop import SWEEP_FACTOR, TOP_FACTOR, UnbalanceCase, assess, level1_dict  # noqa: F401
 
 
@@ -39,6 +40,7 @@ class ReportResult:
     unbalance_w_kg: float = 0.0
     not_assessed: list = field(default_factory=list)     # (item, why)
     notes: list = field(default_factory=list)
+    drawing: object = None            # Drawing of the plant (rotorsim draw): the PDF's second page
 
     # the first loop state's numbers, under the names the report had before it had two
     @property
@@ -283,4 +285,4 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
     return ReportResult(rig_name=plant.name, source=plant.source, operating=op, summary_rows=rows,
                         static_loads_kg=loads, total_mass_kg=total, shaft_length_m=length, critical_map=cmap,
                         campbell=camp, modes=mds, loops=loops, avl_m=api617.vibration_limit_m(op["max_rpm"]),
-                        unbalance_w_kg=total, not_assessed=not_assessed, notes=notes)
+                        unbalance_w_kg=total, not_assessed=not_assessed, notes=notes, drawing=draw(plant))

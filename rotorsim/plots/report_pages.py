@@ -55,6 +55,8 @@ def pages(result) -> list:
         (tabs["Table 1"][0], _text_table(*tabs["Table 1"][1:])),
         ("Notes", _wrap("\n".join(result.notes) or "none")),
         ("Conventions", _wrap(_conventions(result)))])]
+    if getattr(result, "drawing", None) is not None:      # the model as built: look at it first
+        figs.append(result.drawing.plot())
     if result.critical_map is not None:
         figs.append(_critical_map_page(result))
     figs.append(_campbell_page(result))
