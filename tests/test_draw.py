@@ -196,3 +196,25 @@ def test_the_report_shows_the_drawing_after_its_title_page():
     assert sorted(drawn) == ["disk:d1", "disk:d2"] and "rotorsim draw" in figs[1].axes[0].get_title()
     for f in figs:
         plt.close(f)
+
+
+def test_a_lumped_mass_and_summed_imbalance_are_drawn_as_the_model_has_them():
+    raw = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    raw["disks"][0] = {"name": "m", "x": 0.5, "mass": 5.0, "Ip": 0.0, "Id": 0.0}
+    raw["imbalance"] = [{"x": 1.0, "amount": 1e-4}, {"x": 1.0, "amount": 1e-4, "phase_deg": 90.0}]
+    from rotorsim.rig import rig_from_dict
+    d = rotorsim.draw(rig_from_dict(raw, source="<lumped>"))
+    assert d.disks[0]["od_m"] is None and "lumped mass" in " ".join(d.notes)
+    # two imbalances at one node are one force: |1e-4 + 1e-4 i| at 45 degrees
+    assert d.imbalances == [{"x_m": 1.0, "amount_kg_m": pytest.approx(np.sqrt(2) * 1e-4),
+                             "phase_deg": pytest.approx(45.0)}]
+    fig = d.plot()
+    assert "lumped mass (Ip too small for a disk)" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    plt.close(fig)
+
+
+def test_the_radial_stretch_rule():
+    from rotorsim.analysis.drawing import vertical_scale
+    # at most 6 lengths per largest diameter on the page, in steps of 1, 2, 5
+    assert [vertical_scale(L, D) for L, D in ((1.5, 0.35), (0.6, 0.1), (1.0, 0.05), (1.0, 0.02), (10.0, 0.01))] \
+        == [1.0, 1.0, 5.0, 10.0, 200.0]

@@ -210,8 +210,10 @@ def _legend(d) -> list:
     from matplotlib.patches import Patch
 
     out = [Patch(facecolor=SHAFT, edgecolor="black", label="shaft section (od; bore dotted)")]
-    if d.disks:
+    if any(k["od_m"] for k in d.disks):
         out.append(Patch(facecolor=DISK, edgecolor="black", label="disk (uniform disk of its m, Ip, Id)"))
+    if any(k["od_m"] is None for k in d.disks):
+        out.append(Line2D([], [], ls="", marker="s", ms=9, color=DISK, label="lumped mass (Ip too small for a disk)"))
     for t in sorted({b["type"] for b in d.bearings}):
         kind = "" if t in BEARING_COLOURS else " (plug-in)"
         out.append(Line2D([], [], color=BEARING_COLOURS.get(t, PLUGIN_BEARING), label=f"bearing: {t}{kind}"))
