@@ -145,6 +145,9 @@ def test_every_shipped_rig_draws_one_piece_per_component(path, tmp_path):
     assert (tmp_path / "draw.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     svg = (tmp_path / "draw.svg").read_text()
     assert svg.lstrip().startswith("<?xml") and "</svg>" in svg
+    import xml.etree.ElementTree as ET
+    ET.fromstring(svg.encode())                      # well-formed, texts kept as text
+    assert rig.name.split()[0] in svg
     data = json.loads((tmp_path / "draw.json").read_text())
     for key, n in (("disks", len(rig.disks)), ("bearings", len(rig.bearings)), ("supports", len(rig.supports)),
                    ("sensors", len(rig.sensors)), ("actuators", len(rig.actuators)),

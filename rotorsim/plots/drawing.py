@@ -95,7 +95,7 @@ def plot_drawing(d):
     ax.set_xlabel("axial position x (m)")
     ax.set_ylabel("radius (m)" + ("" if f == 1 else f", stretched x{f:g}"))
     scale = "drawn to scale" if f == 1 else \
-        f"radial direction stretched x{f:g} against the axial (tick labels are true metres)"
+        f"radial direction stretched x{f:g} (tick labels in true m)"
     ax.set_title(f"{d.rig_name}: the model as built (rotorsim draw), {scale}", fontsize=10)
     ax.legend(handles=_legend(d), loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     ax.relim()
