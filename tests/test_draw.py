@@ -14,6 +14,7 @@ import yaml
 
 import rotorsim
 from rotorsim.cli import main
+from tests.test_bearings_layer import bearing_plugins  # noqa: F401  (the plug-in bearing fixture)
 
 RIGS = sorted(Path("rigs").glob("*.yaml"))
 
@@ -221,3 +222,19 @@ def test_the_radial_stretch_rule():
     # at most 6 lengths per largest diameter on the page, in steps of 1, 2, 5
     assert [vertical_scale(L, D) for L, D in ((1.5, 0.35), (0.6, 0.1), (1.0, 0.05), (1.0, 0.02), (10.0, 0.01))] \
         == [1.0, 1.0, 5.0, 10.0, 200.0]
+
+
+def test_a_plugin_bearing_is_drawn_with_its_type_and_marked_plugin(bearing_plugins):
+    from rotorsim.rig import rig_from_dict
+    rig = rig_from_dict({
+        "name": "plug-in", "materials": {"steel": {"E": 2.0e11, "nu": 0.3, "rho": 7800.0}},
+        "shaft": [{"length": 1.0, "od": 0.05, "material": "steel", "elements": 4}],
+        "bearings": [{"name": "a", "x": 0.0, "type": "rst_spring", "params": {"k": 2.0e6}},
+                     {"name": "b", "x": 1.0, "kxx": 1e7, "kyy": 1e7}]})
+    d = rotorsim.draw(rig)
+    assert [(b["name"], b["type"]) for b in d.bearings] == [("a", "rst_spring"), ("b", "coefficients")]
+    fig = d.plot()
+    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert "bearing: rst_spring (plug-in)" in texts and "bearing: coefficients" in texts
+    assert "a\nrst_spring" in [t.get_text() for t in fig.axes[0].texts]
+    plt.close(fig)
