@@ -96,7 +96,8 @@ def plot_drawing(d):
     ax.set_ylabel("radius (m)" + ("" if f == 1 else f", stretched x{f:g}"))
     scale = "drawn to scale" if f == 1 else \
         f"radial direction stretched x{f:g} (tick labels in true m)"
-    ax.set_title(f"{d.rig_name}: the model as built (rotorsim draw), {scale}", fontsize=10)
+    # the scale on its own line: a long rig name is cut in the middle of its line (plots.base)
+    ax.set_title(f"{d.rig_name}: the model as built (rotorsim draw)\n{scale}", fontsize=10)
     ax.legend(handles=_legend(d), loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     ax.relim()
     ax.autoscale_view()
