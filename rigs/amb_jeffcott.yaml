@@ -83,3 +83,19 @@ controller:
 
 analysis:
   sweep: {start_rpm: 0, stop_rpm: 30000, points: 601}
+  # --- what `rotorsim report` and `runup` need, ASSUMED (a made-up rig). None of it changes
+  # the model.
+  runup: {start_rpm: 0, stop_rpm: 30000, duration_s: 2.0}
+  # ASSUMED: above the heavily damped rigid-body modes (51 and 85 Hz, 3050 and 5100 rpm, AF
+  # below 2.5: no margin needed) and far below the first bending pair (846 Hz, 50800 rpm).
+  # With the controller failed the AMBs cannot levitate the rotor: the report fails that
+  # loop state, as it should.
+  operating: {min_rpm: 8000, max_rpm: 20000, trip_rpm: 22000}
+  # ASSUMED: backup (catcher) bearings at the AMBs with half the 0.5 mm magnetic gap as radial
+  # clearance (0.5 mm diametral), the usual choice so the rotor never touches the poles
+  clearances: [{x: 0.0, diametral_m: 5.0e-4}, {x: 0.4, diametral_m: 5.0e-4}]
+  # ASSUMED: the disk read as a notional impeller (15 kW, its 0.15 m diameter, 8 mm exit width,
+  # density ratio 1.3)
+  level1:
+    stages:
+      - {x: 0.2, power_w: 1.5e4, diameter_m: 0.15, width_m: 0.008, density_ratio: 1.3}

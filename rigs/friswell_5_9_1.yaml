@@ -32,3 +32,24 @@ analysis:
   modes: {speed_rpm: 4000, count: 6}
   campbell: {start_rpm: 0, stop_rpm: 4000, points: 81}
   sweep: {start_rpm: 0, stop_rpm: 5000, points: 1001}
+  # --- what `rotorsim report` and `runup` need; NOT part of the published example (the book
+  # gives no operating range, seals or stages), so every value below is ASSUMED, chosen to
+  # make a plausible machine of this rotor. None of it changes the model or the validated
+  # frequencies (tests/test_fe_validation.py).
+  # Run-up through the first two forward criticals (830 and 2756 rpm); the rig has no
+  # imbalance (the published case has none): add one, e.g. --set 'imbalance=[{x: 0.5, amount: 1e-4}]'.
+  runup: {start_rpm: 0, stop_rpm: 3500, duration_s: 2.0}
+  # ASSUMED: runs between the criticals: 830 rpm is 17 % below 1000 rpm (16 % needed), 2756
+  # rpm 38 % above 2000 rpm (26 % needed for an undamped, unbounded AF).
+  operating: {min_rpm: 1000, max_rpm: 2000, trip_rpm: 2100}
+  # ASSUMED: two shaft seals between the disks and the bearings, diametral clearance
+  # 2 (0.1 mm + 1 mm per m of the 50 mm shaft) = 0.3 mm (a common rule of thumb for seals).
+  # The undamped rotor's response is unbounded at 830 rpm, which the machine passes on its way
+  # to 1000 rpm, so the report fails these (API 617 judges them from 0 to trip), as it must.
+  clearances: [{x: 0.25, diametral_m: 3.0e-4}, {x: 1.25, diametral_m: 3.0e-4}]
+  # ASSUMED: disk d2 read as a notional compressor impeller (50 kW, its 0.35 m diameter, 15 mm
+  # exit width, density ratio 1.3). The rotor is undamped, so any cross-coupling destabilizes
+  # it (Q0 = 0): level I rightly asks for level II.
+  level1:
+    stages:
+      - {x: 1.0, power_w: 5.0e4, diameter_m: 0.35, width_m: 0.015, density_ratio: 1.3}

@@ -45,3 +45,18 @@ analysis:
   modes: {speed_rpm: 3000, count: 8}
   campbell: {start_rpm: 0, stop_rpm: 9000, points: 91}
   sweep: {start_rpm: 0, stop_rpm: 9000, points: 901}
+  # --- what `rotorsim report` and `runup` need, ASSUMED (a made-up rig: round values of a
+  # realistic size, as the rest of this file). None of it changes the model.
+  runup: {start_rpm: 0, stop_rpm: 4000, duration_s: 2.0}
+  # ASSUMED: below the first critical (about 3170 rpm, 32 % above 2400 rpm) and the
+  # cross-coupled bearing's onset of instability (3724 rpm, `rotorsim stability`), which
+  # lies above 1.25 x trip = 3125 rpm, the range the report's stability check covers
+  operating: {min_rpm: 1000, max_rpm: 2400, trip_rpm: 2500}
+  # ASSUMED: shaft seals at a quarter and three quarters of the span, 2 (0.1 mm + 1 mm per m
+  # of the 40 mm shaft) = 0.28 mm diametral (a common rule of thumb for seals)
+  clearances: [{x: 0.2, diametral_m: 2.8e-4}, {x: 0.6, diametral_m: 2.8e-4}]
+  # ASSUMED: the disk read as a notional impeller (30 kW, its 0.25 m diameter, 12 mm exit
+  # width, density ratio 1.3)
+  level1:
+    stages:
+      - {x: 0.4, power_w: 3.0e4, diameter_m: 0.25, width_m: 0.012, density_ratio: 1.3}

@@ -31,3 +31,18 @@ imbalance:
 analysis:
   sweep: {start_rpm: 0, stop_rpm: 12000, points: 601}
   campbell: {start_rpm: 0, stop_rpm: 12000, points: 49}
+  # --- what `rotorsim report` and `runup` need, ASSUMED (generic numbers, as the rest of
+  # this file). None of it changes the model.
+  runup: {start_rpm: 0, stop_rpm: 4000, duration_s: 2.0}    # through the first critical, below the onset
+  # ASSUMED: supercritical, between the first critical (2370 rpm, 21 % below 3000 rpm) and
+  # the internal-damping onset (4740 rpm), kept above 1.25 x trip = 4625 rpm, the range the
+  # report's stability check covers
+  operating: {min_rpm: 3000, max_rpm: 3500, trip_rpm: 3700}
+  # ASSUMED: shaft seals at 0.2 and 0.8 m, 2 (0.1 mm + 1 mm per m of the 40 mm shaft) =
+  # 0.28 mm diametral (a common rule of thumb for seals)
+  clearances: [{x: 0.2, diametral_m: 2.8e-4}, {x: 0.8, diametral_m: 2.8e-4}]
+  # ASSUMED: the 10 kg disk read as a notional impeller of 0.3 m diameter (30 kW, 15 mm exit
+  # width, density ratio 1.3); the disk is given by its mass only
+  level1:
+    stages:
+      - {x: 0.5, power_w: 3.0e4, diameter_m: 0.3, width_m: 0.015, density_ratio: 1.3}

@@ -54,3 +54,11 @@ analysis:
   # (a rig with the same coefficients as its own speed tables does the same)
   runup: {start_rpm: 2000, stop_rpm: 8000, duration_s: 5.0}
   operating: {min_rpm: 2000, max_rpm: 6000, trip_rpm: 6600}
+  # ASSUMED: the journals' own running clearance, 2 C = 0.16 mm diametral (the bearings'
+  # radial_clearance above), is the clearance the response is judged against
+  clearances: [{x: 0.0, diametral_m: 1.6e-4}, {x: 0.4, diametral_m: 1.6e-4}]
+  # ASSUMED: the disk read as a notional impeller of 0.3 m diameter (40 kW, 15 mm exit width,
+  # density ratio 1.3): oil whip and aerodynamic cross-coupling on one rotor
+  level1:
+    stages:
+      - {x: 0.2, power_w: 4.0e4, diameter_m: 0.3, width_m: 0.015, density_ratio: 1.3}

@@ -97,3 +97,17 @@ controller:
 analysis:
   sweep: {start_rpm: 0, stop_rpm: 12000, points: 601}
   runup: {start_rpm: 0, stop_rpm: 12000, duration_s: 10.0}
+  # --- what `rotorsim report` needs. The paper gives no operating range, seals or stages:
+  # ASSUMED, like the rest of this surrogate. None of it changes the model (fig16).
+  # ASSUMED: 3000..9000 rpm, trip 9900 (the range tests/test_report.py used before): above the
+  # first critical (about 2090 rpm); the surrogate has criticals inside it (5430 rpm), which
+  # the report judges, loop closed and controller failed
+  operating: {min_rpm: 3000, max_rpm: 9000, trip_rpm: 9900}
+  # ASSUMED: seals at mid-span and between b2 and the disk, 2 (0.1 mm + 1 mm per m of the
+  # 25 mm shaft) = 0.25 mm diametral (a common rule of thumb for seals)
+  clearances: [{x: 0.2, diametral_m: 2.5e-4}, {x: 0.45, diametral_m: 2.5e-4}]
+  # ASSUMED: the overhung disk read as a notional stage (10 kW, its 0.2 m diameter, 10 mm exit
+  # width, density ratio 1.2); the real rig's air turbine is not a compressor stage
+  level1:
+    stages:
+      - {x: 0.48, power_w: 1.0e4, diameter_m: 0.2, width_m: 0.01, density_ratio: 1.2}

@@ -50,3 +50,21 @@ analysis:
   modes: {speed_rpm: 0, count: 8}
   campbell: {start_rpm: 0, stop_rpm: 100000, points: 201}
   sweep: {start_rpm: 0, stop_rpm: 100000, points: 2001}
+  # --- what `rotorsim report` and `runup` need; NOT part of the published case (VM247 gives
+  # no operating range, seals or stages), so every value below is ASSUMED. None of it changes
+  # the model or the validated critical speeds (tests/test_fe_validation.py).
+  # The rig has no imbalance (the published case has none): add one with --set.
+  runup: {start_rpm: 0, stop_rpm: 20000, duration_s: 1.0}
+  # ASSUMED: between the first and second pairs of criticals: 17150 rpm is 18 % below 21000
+  # rpm (16 % needed), 46600 rpm 29 % above 36000 rpm (26 % needed)
+  operating: {min_rpm: 21000, max_rpm: 36000, trip_rpm: 37800}
+  # ASSUMED: a seal between the disk and b1 (node 10, 25.4 mm shaft) and one outboard of b2
+  # (node 16), 2 (0.1 mm + 1 mm per m of the shaft) = 0.25 mm diametral (a rule of thumb); the
+  # undamped rotor's response is unbounded at 17150 rpm, passed on the way up: the report
+  # fails them (judged from 0 to trip), as it must, and level I asks for level II (Q0 near 0)
+  clearances: [{x: 0.1346, diametral_m: 2.5e-4}, {x: 0.3048, diametral_m: 2.5e-4}]
+  # ASSUMED: the overhung disk read as a notional impeller (20 kW; 0.107 m diameter, from
+  # its Ip = m D^2 / 8; 6 mm exit width, density ratio 1.5)
+  level1:
+    stages:
+      - {x: 0.0889, power_w: 2.0e4, diameter_m: 0.107, width_m: 0.006, density_ratio: 1.5}

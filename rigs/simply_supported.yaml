@@ -18,3 +18,14 @@ supports:                           # project extension (rotorsim): ideal constr
 analysis:
   modes: {speed_rpm: 0, count: 6}
   campbell: {start_rpm: 0, stop_rpm: 20000, points: 41}
+  # --- what `rotorsim report`, `sweep` and `runup` need; ASSUMED (the textbook case has no
+  # operating range or seals). None of it changes the model. The shaft has no imbalance: add
+  # one with --set 'imbalance=[{x: 0.5, amount: 1e-4}]'.
+  sweep: {start_rpm: 0, stop_rpm: 8000, points: 401}
+  runup: {start_rpm: 0, stop_rpm: 8000, duration_s: 2.0}
+  # ASSUMED: subcritical, the first critical (6085 rpm) 52 % above 4000 rpm
+  operating: {min_rpm: 1500, max_rpm: 4000, trip_rpm: 4400}
+  # ASSUMED: a seal at a quarter span, 2 (0.1 mm + 1 mm per m of the 50 mm shaft) = 0.3 mm
+  # diametral (a rule of thumb). No level I stages: a bare shaft has no impeller to place
+  # one at (the report lists level I, and the critical speed map without bearings, as not assessed).
+  clearances: [{x: 0.25, diametral_m: 3.0e-4}]

@@ -28,8 +28,17 @@ def _page_count(pdf: bytes) -> int:
     return len(re.findall(rb"/Type\s*/Page[^s]", pdf))
 
 
+def _shipped(name):
+    """A shipped rig without its report keys: each test here gives its own (the rigs' own
+    are run by tests/test_shipped_rigs_commands.py)."""
+    data = yaml.safe_load(open(f"rigs/{name}.yaml"))
+    for key in ("operating", "clearances", "level1"):
+        data["analysis"].pop(key, None)
+    return data
+
+
 def _friswell(tmp_path, extra=None):
-    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data = _shipped("friswell_5_9_1")
     data["analysis"].update(extra or {})
     path = tmp_path / "friswell.yaml"
     path.write_text(yaml.safe_dump(data))
@@ -41,7 +50,7 @@ STAGE = {"x": 0.75, "power_w": 1e5, "diameter_m": 0.3, "width_m": 0.02, "density
 
 
 def test_report_numbers_of_friswell():
-    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data = _shipped("friswell_5_9_1")
     data["analysis"].update(operating=OPERATING)
     res = report(rig_from_dict(data, source="<friswell>"))
     d = res.to_dict()
@@ -120,7 +129,9 @@ def test_operating_range_from_the_command_line_and_refusals(tmp_path, capsys):
 def test_report_of_the_avc_rig_has_the_closed_loop_pages(tmp_path):
     """The closed loop and the controller failed, each judged and labelled (issue 18 item 3)."""
     out = tmp_path / "out"
-    assert main(["report", "rigs/nasa_lewis_avc.yaml", "--min-rpm", "3000", "--max-rpm", "9000",
+    rig = tmp_path / "avc.yaml"
+    rig.write_text(yaml.safe_dump(_shipped("nasa_lewis_avc")))
+    assert main(["report", str(rig), "--min-rpm", "3000", "--max-rpm", "9000",
                  "--trip-rpm", "9900", "--out", str(out)]) == 0
     d = json.loads((out / "report.json").read_text())
     # issue 18 item 3: no level I stages and no clearances were given: never "pass"
@@ -180,7 +191,7 @@ def _page_texts(fig) -> str:
 
 def test_first_page_says_incomplete_and_what_was_not_assessed():
     from rotorsim.plots.report_pages import pages
-    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data = _shipped("friswell_5_9_1")
     data["analysis"].update(operating={"min_rpm": 1000, "max_rpm": 2000, "trip_rpm": 2100})
     res = report(rig_from_dict(data, source="<friswell>"))
     assert res.verdict == "incomplete" and not res.failed          # 830 and 2756 rpm both clear 1000..2000
@@ -212,7 +223,7 @@ def test_report_of_the_simply_supported_shaft_says_the_map_is_not_applicable(tmp
 def test_a_negative_bearing_mass_is_refused_or_reported(tmp_path, capsys, mass, code):
     # -5 kg at x = 0 outweighs the shaft's own 1.3 kg there: an indefinite mass matrix;
     # -0.05 kg does not: a rotor with a positive mass, reported
-    data = yaml.safe_load(open("rigs/friswell_5_9_1.yaml"))
+    data = _shipped("friswell_5_9_1")
     data["bearings"][0].update(mxx=mass, myy=mass)
     data["analysis"].update(operating={"min_rpm": 1000, "max_rpm": 2000})
     path = tmp_path / "neg.yaml"
@@ -229,7 +240,7 @@ def test_report_of_the_simply_supported_shaft_finds_its_critical():
     # Euler-Bernoulli pinned-pinned: w1 = (pi / L)^2 sqrt(E I / (rho A)), I / A = d^2 / 16, L = 1 m;
     # Timoshenko's shear and the synchronous whirl's gyroscopic stiffening move it by under 0.5 %
     w1 = np.pi ** 2 * np.sqrt(2.1e11 * 0.05 ** 2 / 16 / 7800.0)
-    res = report(rotorsim.load_rig("rigs/simply_supported.yaml"), 3000, 6000, 6500)
+    res = report(rig_from_dict(_shipped("simply_supported"), source="<simply>"), 3000, 6000, 6500)
     (c,) = res.criticals()
     assert c["speed_rpm"] == pytest.approx(w1 * 60 / (2 * np.pi), rel=5e-3)
     assert c["station"] == "x=0.5" and c["unbalance_x_m"] == 0.5       # read and placed mid-span
