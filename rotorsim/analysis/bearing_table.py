@@ -82,8 +82,10 @@ def bearing_table(plant, name: str) -> BearingTableResult:
                                           f"{e.model.type_name or type(e.model).__name__})", "command line")])
             break
     else:
-        raise InputError([Problem("bearing", name, "one of the rig's bearings: "
-                                  + ", ".join(plant.bearing_names), "command line")])
+        # a rig without bearings (AMBs or ideal supports) says so, not an empty list
+        known = ", ".join(plant.bearing_names) or "none: it has no bearings"
+        raise InputError([Problem("bearing", name, f"one of the rig's bearings (it has: {known})",
+                                  "command line")])
     cols = {k: [] for k in COLUMNS}
     for s in states:
         row = {"speed_rpm": s.speed_rpm, "eccentricity_ratio": s.eccentricity_ratio,
