@@ -39,6 +39,7 @@ def test_the_long_cases_are_marked_slow():
         "test_report.py::test_report_of_friswell_has_every_section",
         "test_study_margins.py::test_the_one_line_tune_with_a_sensitivity_peak_constraint_runs_end_to_end",
         "test_rig_fuzz.py::test_a_large_speed_table_checks_fast",
+        "test_shipped_rigs_commands.py::test_every_command_that_applies_runs",
     }
     # the fuzzing's own findings stay in the quick subset
     assert "test_rig_fuzz.py::test_the_cases_the_fuzzing_found" not in _slow_tests()
