@@ -156,3 +156,13 @@ def test_numba_sweep_kernel_matches_lapack_twin():
     a = sweep_response(system, speeds, kernel="numba")
     b = sweep_response(system, speeds, kernel="lapack")
     assert np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))
+
+
+def test_the_instability_warning_names_one_speed_as_a_speed():
+    # housing_example goes unstable at 3724 rpm (rotorsim stability); of the 13 speeds the
+    # warning checks over 0..3750 rpm only the last is unstable: "at 3750 rpm", not "3750..3750"
+    rig = rotorsim.load_rig(ROOT / "rigs" / "housing_example.yaml")
+    with pytest.warns(RuntimeWarning) as caught:
+        rotorsim.sweep(rig, np.linspace(0.0, 3750.0, 13), refine=False)
+    (msg,) = [str(w.message) for w in caught if "is unstable at" in str(w.message)]
+    assert "is unstable at 3750 rpm of this sweep" in msg, msg

@@ -195,7 +195,9 @@ def _warn_if_unstable(plant, speeds, checks: int = 13):
     red = reduced_rotor(plant, 20)
     bad = [s for s in grid if np.any(plant_growing(plant, s, red)[1])]
     if bad:
-        warnings.warn(f"{unstable_subject(plant)} is unstable at {min(bad):.0f}..{max(bad):.0f} rpm of this "
+        # one checked speed alone (the top of the range) is a speed, not a range "3750..3750"
+        where = f"{min(bad):.0f}" if len(bad) == 1 else f"{min(bad):.0f}..{max(bad):.0f}"
+        warnings.warn(f"{unstable_subject(plant)} is unstable at {where} rpm of this "
                       "sweep (rotorsim stability gives the ranges): the steady state there is not reached",
                       RuntimeWarning, stacklevel=3)
 
