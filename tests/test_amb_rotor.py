@@ -247,7 +247,7 @@ def test_pid_as_a_transfer_function_carries_a_static_load_without_offset(integra
 
 def test_sweep_and_runup_with_avc_off_say_the_loop_is_unstable():
     rig = load()
-    with pytest.warns(RuntimeWarning, match=r"closed loop \(AVC off\) is unstable"):
+    with pytest.warns(RuntimeWarning, match=r"^the rotor with its actuators \(AVC off, zero command\) is unstable"):
         rotorsim.sweep(rig, np.linspace(0.0, 6000.0, 7), avc=False, refine=False)
     with pytest.warns(RuntimeWarning, match="unstable"):
         rotorsim.runup(rig, 0.0, 3000.0, 0.2, avc=False)

@@ -162,6 +162,9 @@ def test_every_command_that_applies_runs(name, capsys, tmp_path):
     assert "scaled response against the running clearances (Table 4)" not in not_assessed
     assert len(d["clearances"]) == len(data["analysis"]["clearances"])
     assert all(math.isfinite(c["scaled_m"]) for c in d["clearances"])
+    if not data.get("bearings"):
+        assert any(a["item"].startswith("undamped critical speed map") and "no bearings" in a["why"]
+                   for a in d["not_assessed"])
     if name in NO_STAGES:
         assert d["level1"] is None and "level I stability (Table 5)" in not_assessed
     else:
@@ -170,3 +173,4 @@ def test_every_command_that_applies_runs(name, capsys, tmp_path):
         qa = (stage["power_w"] * 3 * 9.55 * stage["density_ratio"]
               / (stage["diameter_m"] * stage["width_m"] * float(data["analysis"]["operating"]["max_rpm"])))
         assert d["level1"]["qa_n_per_m"] == pytest.approx(qa, rel=1e-12)
+

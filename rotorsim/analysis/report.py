@@ -253,8 +253,8 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
         cmap = critical_speed_map(rig, np.logspace(np.log10(k_mid) - 3, np.log10(k_mid) + 3, 31), count=4)
     else:
         not_assessed.append(("undamped critical speed map (Figure 1)",
-                             "not applicable: the rig has no bearings (ideal supports only), and the map varies "
-                             "bearing stiffness"))
+                             "not applicable: the rig has no bearings (ideal supports or magnetic bearings "
+                             "only), and the map varies bearing stiffness"))
     camp = None if plant.actuators else campbell(plant, np.linspace(0.0, top, 41), count=8)
     mds = [modes(plant, s, count=8) for s in sorted({op["min_rpm"], op["max_rpm"]})]
     probes = probe_positions(plant)

@@ -21,7 +21,10 @@ FULL_LIMIT = 400   # free DOFs up to which the full model is used
 
 def unstable_subject(plant) -> str:
     """What an instability warning is about: the bare rotor, or the loop with its actuators."""
-    return "the rotor" if not plant.actuators else f"the closed loop (AVC {'on' if plant.closed else 'off'})"
+    if not plant.actuators:
+        return "the rotor"
+    # with the loop open it is the rotor and its passive actuators, not a "closed loop (AVC off)"
+    return "the closed loop (AVC on)" if plant.closed else "the rotor with its actuators (AVC off, zero command)"
 
 
 def rotor_matrices(plant, speed_rpm, reduced=None, added_stiffness=None):
