@@ -99,9 +99,10 @@ analysis:
   runup: {start_rpm: 0, stop_rpm: 12000, duration_s: 10.0}
   # --- what `rotorsim report` needs. The paper gives no operating range, seals or stages:
   # ASSUMED, like the rest of this surrogate. None of it changes the model (fig16).
-  # ASSUMED: 3000..9000 rpm, trip 9900 (the range tests/test_report.py used before): above the
-  # first critical (about 2090 rpm); the surrogate has criticals inside it (5430 rpm), which
-  # the report judges, loop closed and controller failed
+  # ASSUMED: 3000..9000 rpm, trip 9900 (the range tests/test_report.py used before), above the
+  # first critical (about 2090 rpm). The report finds the housing mode's damped critical at
+  # 11875 rpm with the loop closed (AF 2.7, 32 % above 9000 rpm: passes) and at 11254 rpm with
+  # the controller failed (25 %: fails its margin), so the AVC is what makes this range work
   operating: {min_rpm: 3000, max_rpm: 9000, trip_rpm: 9900}
   # ASSUMED: seals at mid-span and between b2 and the disk, 2 (0.1 mm + 1 mm per m of the
   # 25 mm shaft) = 0.25 mm diametral (a common rule of thumb for seals)
