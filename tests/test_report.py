@@ -307,3 +307,19 @@ def test_level1_between_2_and_10_lists_the_gas_density_chart_as_not_assessed():
     ((what, why),) = res.not_assessed
     assert what == "level I critical speed ratio / average gas density chart [no controller]"
     assert "Q0/qA = 4 is below 10" in why
+
+
+def test_a_loop_state_unstable_in_the_sweep_range_is_judged_by_its_stability_only():
+    """The AMB rotor with its controller failed is unstable at every speed (the open-loop pole
+    +sqrt(2 ks / m), tests/test_amb_rotor.py): its unbalance responses have no steady state, so
+    its margins and clearances are not assessed (said why), and its instability is the failure;
+    the closed loop, stable, is judged on everything."""
+    from rotorsim.analysis.report import report
+    res = report(rotorsim.load_rig("rigs/amb_jeffcott.yaml"))
+    failed_state = [la for la in res.loops if "controller failed" in la.loop][0]
+    assert failed_state.stability.unstable_ranges and not failed_state.stability.stable
+    judged = [what for what, _, _ in res.verdicts()]
+    assert not any("controller failed" in w and ("clearance" in w or "separation" in w) for w in judged)
+    assert any("clearance" in w and "loop closed" in w for w in judged)
+    assert any("controller failed" in a and "no steady state" in why for a, why in res.not_assessed)
+    assert res.verdict == "fail" and all("controller failed" in f for f in res.failed)

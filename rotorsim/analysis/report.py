@@ -78,6 +78,12 @@ class ReportResult:
         several = len(self.loops) > 1
         for la in self.loops:
             tag = f" [{la.loop}]" if several or la.loop != "no controller" else ""
+            if la.unstable_within(SWEEP_FACTOR * self.operating["trip_rpm"]):
+                # no steady state to judge: the state's stability (below) is its verdict, and
+                # report() lists its margins and clearances as not assessed
+                out.append((f"stable from 0 to {TOP_FACTOR * self.operating['trip_rpm']:g} rpm{tag}",
+                            bool(la.stability.stable), f"Figure 6{_suffix(self, la)}"))
+                continue
             for i, c in enumerate(la.criticals()):
                 out.append((f"separation margin of the critical at {c['speed_rpm']:.0f} rpm{tag}", c["pass"],
                             f"Table 3{_suffix(self, la)}, row {i + 1}"))
@@ -277,6 +283,12 @@ def report(rig, min_rpm=None, max_rpm=None, trip_rpm=None, points: int = 201) ->
              for a in states]
     for la in loops:
         notes += [f"{n} ({la.loop})" for n in la.notes]
+        unstable = la.unstable_within(SWEEP_FACTOR * op["trip_rpm"])
+        if unstable:
+            where = ", ".join(f"{a:g}" if a == b else f"{a:g}..{b:g}" for a, b in unstable)
+            not_assessed.append((f"separation margins, amplification factors and clearances [{la.loop}]",
+                                 f"unstable at {where} rpm: the unbalance response has no steady state there "
+                                 "(the stability check is this state's verdict)"))
         lv = la.level1
         if lv is not None and lv.passed and lv.ratio is not None and lv.ratio < 10:
             not_assessed.append((f"level I critical speed ratio / average gas density chart [{la.loop}]",

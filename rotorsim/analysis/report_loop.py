@@ -49,6 +49,11 @@ class LoopAssessment:
     poles: object = None              # PolesOverSpeed (rigs with actuators)
     notes: list = field(default_factory=list)
 
+    def unstable_within(self, top_rpm: float) -> list:
+        """The unstable speed ranges of this loop state that reach into 0..``top_rpm`` (where the
+        unbalance responses are computed: no steady state is reached there)."""
+        return [(a, b) for a, b in self.stability.unstable_ranges if a <= top_rpm]
+
     def criticals(self) -> list:
         out = []
         for c in self.cases:
