@@ -190,3 +190,16 @@ controller:              # ROSS's PID per axis: kp + ki/s + kd s / (1 + s / n_f)
 
 analysis:
   sweep: {start_rpm: 0, stop_rpm: 30000, points: 601}
+  # --- what `rotorsim report` and `runup` need, ASSUMED (ROSS's example gives no operating
+  # data). None of it changes the model.
+  runup: {start_rpm: 0, stop_rpm: 12000, duration_s: 2.0}
+  # ASSUMED: above the lightly damped bending mode near 6340 rpm (about 20 % below the range)
+  operating: {min_rpm: 8000, max_rpm: 12000, trip_rpm: 13000}
+  # ASSUMED: backup (catcher) bearings at the AMBs with half the 1 mm magnetic gap as radial
+  # clearance (1 mm diametral)
+  clearances: [{x: 0.153, diametral_m: 1.0e-3}, {x: 0.5669, diametral_m: 1.0e-3}]
+  # ASSUMED: the central disk read as a notional impeller (5 kW, its 0.12 m diameter, 5 mm exit
+  # width, density ratio 1.2)
+  level1:
+    stages:
+      - {x: 0.3645, power_w: 5.0e3, diameter_m: 0.12, width_m: 0.005, density_ratio: 1.2}
