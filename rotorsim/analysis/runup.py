@@ -50,6 +50,7 @@ from ..errors import MISSING, InputError, Problem
 from ..fe.assembly import RPM
 from ..fe.spin_acceleration import FORMS
 from ..fe.transient_kernels import split_block, split_block_numpy, trapezoid_block, trapezoid_block_numpy
+from ..fe.transient_tables import trapezoid_tables, trapezoid_tables_numpy
 from ..plant import as_plant
 from ..plant.state_space import first_order
 from .drive_limits import limit_report, slew_per_step
@@ -59,6 +60,7 @@ from .reduction import reduce_rotor
 from .runup_digital import SampleAndHold, held_loop_growth, held_steps_per_cycle, sampled_step
 from .runup_result import RunupResult, orbit_pairs
 from .runup_split import ControllerSplit
+from .runup_tables import CoefficientTerm
 from .stability import describe_ranges, unstable_ranges, unstable_subject
 from .sweep import response_probes
 
@@ -110,7 +112,7 @@ def spin_acceleration_stiffness(plant, kind: str = "gyroscopic"):
     return assembled(plant.structure, kind)
 
 
-def _held_block(step, hold, x, x_prev, i0, i1, Phi, GB, GE, w, wf, GA, alpha, af, u, C_out, y, cl):
+def _held_block(step, hold, x, x_prev, i0, i1, Phi, GB, GE, w, wf, GA, alpha, af, u, C_out, y, cl, tables):
     """One speed block of a sampled loop: the kernel between the hold's events."""
     na = cl.command_rows.shape[0]
     none = -np.ones(na)
@@ -118,24 +120,31 @@ def _held_block(step, hold, x, x_prev, i0, i1, Phi, GB, GE, w, wf, GA, alpha, af
     for a, b in zip(ev[:-1], ev[1:]):
         hold.at(a, cl.C @ x)
         hold.fill(a, b, u[a:b + 1, 2:])
+        more = () if tables is None else (*tables[:3], tables[3][a - i0:b - i0 + 1])
         x, x_prev = step(x, x_prev, Phi, GB, GE, w[a:b + 1], wf, GA, np.ascontiguousarray(alpha[a:b + 1]), af,
                          np.ascontiguousarray(u[a:b + 1]), C_out, y[a:b + 1], cl.command_rows,
-                         np.zeros((Phi.shape[0], na)), -1.0, none, np.zeros(na), np.zeros((b - a + 1, na)))
+                         np.zeros((Phi.shape[0], na)), -1.0, none, np.zeros(na), np.zeros((b - a + 1, na)), *more)
     return x, x_prev
 
 
 def _dense_block(step, hold, x, x_prev, i0, i1, Af, h, I, cl, Ad, E, w, wf, alpha, af, u, C_out, y, limit, slew,
-                 v, v_out):
-    """One speed band by the dense kernel: Phi and Gam of the frozen matrix ``Af``."""
+                 v, v_out, tables=None):
+    """One speed band by the dense kernel: Phi and Gam of the frozen matrix ``Af``.
+    ``tables``: None, or ``(P, Q, D)`` of the implicit coefficient term (runup_tables)."""
     L = I - 0.5 * h * Af
     Phi = np.linalg.solve(L, I + 0.5 * h * Af)
     Gam = np.linalg.solve(L, 0.5 * h * I)
+    if tables is not None:
+        P, Q, D = tables
+        R = np.ascontiguousarray(Gam @ P)
+        tables = (R, Q, np.ascontiguousarray(Q @ R), D)
     if hold is not None:
         return _held_block(step, hold, x, x_prev, i0, i1, Phi, Gam @ cl.B, Gam @ Ad, w, wf, Gam @ E,
-                           alpha, af, u, C_out, y, cl)
+                           alpha, af, u, C_out, y, cl, tables)
     return step(x, x_prev, Phi, Gam @ cl.B, Gam @ Ad, w[i0:i1 + 1], wf, Gam @ E,
                 np.ascontiguousarray(alpha[i0:i1 + 1]), af, u[i0:i1 + 1], C_out,
-                y[i0:i1 + 1], cl.command_rows, Gam @ cl.command_inputs, limit, slew, v, v_out[i0:i1 + 1])
+                y[i0:i1 + 1], cl.command_rows, Gam @ cl.command_inputs, limit, slew, v, v_out[i0:i1 + 1],
+                *(tables or ()))
 
 
 def stroke_rows(plant, T) -> np.ndarray:
@@ -251,9 +260,15 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     bins = np.floor(w / (2 * delta)).astype(np.int64)
     cuts = np.r_[0, np.flatnonzero(np.diff(bins)) + 1, n]
     cuts = np.unique(cuts)
-    step = trapezoid_block if kernel == "numba" else trapezoid_block_numpy
+    # speed-tabulated bearing coefficients: implicit at every step's speed (runup_tables);
+    # the controller split has no such term, so those rigs take the dense kernel
+    coef = CoefficientTerm.make(plant, red, N)
+    if coef is None:
+        step = trapezoid_block if kernel == "numba" else trapezoid_block_numpy
+    else:
+        step = trapezoid_tables if kernel == "numba" else trapezoid_tables_numpy
     split_step = split_block if kernel == "numba" else split_block_numpy
-    cut = ControllerSplit.make(plant, cl0) if split and not sampled else None
+    cut = ControllerSplit.make(plant, cl0) if split and not sampled and coef is None else None
     if cut is not None:
         C_split, n_p = cut.columns(C_out), cut.n_p
     slew = slew_per_step(plant, h) if plant.closed else -np.ones(na)
@@ -272,6 +287,12 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
         cl = build(wf)
         dw = max(delta, 1.0)
         Ad = (build(wf + dw).A - build(wf - dw).A) / (2 * dw)
+        tables = None
+        if coef is not None:    # the coefficients leave the explicit A_d: taken implicitly
+            P = coef.P(red, wf / RPM, N)
+            S_hi, S_lo, S_f = coef.S([(wf + dw) / RPM, (wf - dw) / RPM, wf / RPM])
+            Ad = Ad - P @ ((S_hi - S_lo) / (2 * dw)) @ coef.Q
+            tables = (P, coef.Q, np.ascontiguousarray(coef.S(w[i0:i1 + 1] / RPM) - S_f))
         af = float(np.mean(alpha[i0:i1 + 1]))   # exact for a ramp; the rest is carried explicitly
         Af = cl.A + af * E
         if cut is not None and cut.explicit_on_plant(Ad, E, cl.B, cl.command_inputs):
@@ -284,7 +305,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
             x, x_prev = cut.from_split(xs), cut.from_split(xs_prev)
         else:
             x, x_prev = _dense_block(step, hold, x, x_prev, i0, i1, Af, h, I, cl, Ad, E, w, wf, alpha, af, u, C_out,
-                                     y, limit, slew, v, v_out)
+                                     y, limit, slew, v, v_out, tables)
         bad = _first_divergent(y[i0:i1 + 1], len(probes))
         if bad is not None:     # an unstable system: stop before the numbers overflow
             stop = i0 + bad
