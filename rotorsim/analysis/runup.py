@@ -37,7 +37,13 @@ model on the same time grid, the per-revolution envelope with the default
 ``steps_per_cycle=64`` is within 4.8e-4 of the peak, with 256 within 3.0e-5.
 The per-revolution maximum of 64 samples per cycle also sits up to 2.3e-3 below
 the continuous maximum (sampling, not integration).
-Integration: :mod:`rotorsim.fe.transient_kernels`.
+Integration: :mod:`rotorsim.fe.transient_kernels`.  Bearing coefficients given as speed
+tables are taken implicitly at every step's own speed (:mod:`rotorsim.analysis.runup_tables`,
+:mod:`rotorsim.fe.transient_tables`): carried explicitly across a speed band, as the rest of
+the speed dependence is, a steep table on a stiff film diverged where the model is stable
+(tests/test_runup_speed_tables.py: against a Radau integration of the full model with the
+coefficients at the instantaneous speed, 2.3e-6 of the envelope's peak).  Such rigs take the
+dense kernel even with a large controller (the split has no implicit coefficient term).
 """
 from __future__ import annotations
 

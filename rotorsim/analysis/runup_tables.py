@@ -21,6 +21,8 @@ class CoefficientTerm:
     TB: np.ndarray        # (n_b, r) the basis rows of the coefficients' DOFs
     Q: np.ndarray         # (2 n_b, N)
     entries: tuple        # ((SpeedEntries, local rows, local cols, column offset), ...)
+    grid: np.ndarray = None       # every table's speeds (rpm), merged
+    S_grid: np.ndarray = None     # S at them
 
     @classmethod
     def make(cls, plant, red, N):
@@ -40,14 +42,29 @@ class CoefficientTerm:
         Q[nb:, r:2 * r] = TB
         entries = tuple((e, local[e.rows], local[e.cols], off)
                         for e, off in ((m.k_speed, 0), (m.c_speed, nb)) if e.rows.size)
-        return cls(TB=TB, Q=Q, entries=entries)
+        term = cls(TB=TB, Q=Q, entries=entries)
+        # the tables interpolate linearly and hold their end values, so linear interpolation
+        # between the merged table speeds is the same function, at one np.interp-like cost
+        speeds = [np.atleast_1d(c.speed_rpm) for e in parts for c in e.coefficients if not c.is_constant]
+        term.grid = np.unique(np.concatenate(speeds).astype(float))
+        term.S_grid = term.exact(term.grid)
+        return term
 
     @property
     def n_b(self) -> int:
         return self.TB.shape[0]
 
     def S(self, speeds_rpm) -> np.ndarray:
-        """``(n_speeds, n_b, 2 n_b)``: ``[K_BB, C_BB]`` at each speed."""
+        """``(n_speeds, n_b, 2 n_b)``: ``[K_BB, C_BB]`` at each speed (from the merged grid)."""
+        speeds = np.clip(np.atleast_1d(np.asarray(speeds_rpm, float)), self.grid[0], self.grid[-1])
+        if self.grid.size == 1:
+            return np.repeat(self.S_grid, speeds.size, axis=0)
+        i = np.clip(np.searchsorted(self.grid, speeds, side="right") - 1, 0, self.grid.size - 2)
+        t = ((speeds - self.grid[i]) / (self.grid[i + 1] - self.grid[i]))[:, None, None]
+        return (1.0 - t) * self.S_grid[i] + t * self.S_grid[i + 1]
+
+    def exact(self, speeds_rpm) -> np.ndarray:
+        """:meth:`S` from the coefficients themselves."""
         speeds = np.atleast_1d(np.asarray(speeds_rpm, float))
         out = np.zeros((speeds.size, self.n_b, 2 * self.n_b))
         for e, rows, cols, off in self.entries:

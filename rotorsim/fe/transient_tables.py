@@ -39,6 +39,32 @@ from .transient_kernels import _limit_gap
 
 
 @njit(cache=True)
+def _small_solve(A, b):
+    """``b <- A^-1 b`` in place (``A`` overwritten): Gaussian elimination with partial
+    pivoting, for the n_b x n_b system of a step (a LAPACK call costs more at this size)."""
+    n = b.shape[0]
+    for c in range(n):
+        p = c
+        for i in range(c + 1, n):
+            if abs(A[i, c]) > abs(A[p, c]):
+                p = i
+        if p != c:
+            for j in range(n):
+                A[c, j], A[p, j] = A[p, j], A[c, j]
+            b[c], b[p] = b[p], b[c]
+        for i in range(c + 1, n):
+            m = A[i, c] / A[c, c]
+            for j in range(c, n):
+                A[i, j] -= m * A[c, j]
+            b[i] -= m * b[c]
+    for i in range(n - 1, -1, -1):
+        acc = b[i]
+        for j in range(i + 1, n):
+            acc -= A[i, j] * b[j]
+        b[i] = acc / A[i, i]
+
+
+@njit(cache=True)
 def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f, u, C_out, y, U, GBc,
                      limit, slew, v, v_out, R, Q, QR, D):
     """``trapezoid_block`` (its arguments first) plus the implicit coefficient term:
@@ -58,7 +84,10 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
     du1 = np.zeros(na)
     v_pred = np.zeros(na)
     xe = np.empty(N)
-    Mq = np.empty((nq, nq))
+    Mf = np.empty((nb, nb))
+    qz = np.empty(nq)
+    f0 = np.empty(nb)
+    f1 = np.empty(nb)
     varying = False
     for k in range(omega.shape[0]):
         if alpha[k] != alpha_f:
@@ -91,7 +120,11 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
         r = np.dot(S, x)
         a0 = alpha[k] - alpha_f
         a1 = alpha[k + 1] - alpha_f
-        f0 = np.dot(D[k], yq)              # the coefficients' change acting at the step's start
+        for a in range(nb):                # the coefficients' change acting at the step's start
+            acc = 0.0
+            for i in range(nq):
+                acc += D[k, a, i] * yq[i]
+            f0[a] = acc
         for i in range(N):
             g = r[N + i]
             acc = r[i] + d0 * g + d1 * (2.0 * g - prev[i])
@@ -105,13 +138,29 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
             for j in range(nb):
                 acc += R[i, j] * f0[j]
             x_new[i] = acc
-        # and at its end, implicitly: the q x q Woodbury solve
-        D1 = np.ascontiguousarray(D[k + 1])
-        Mq[:, :] = -np.dot(QR, D1)
+        # and at its end, implicitly: f = D_k+1 y+ from (I - D_k+1 Q R) f = D_k+1 Q z, n_b x n_b
         for i in range(nq):
-            Mq[i, i] += 1.0
-        yq = np.linalg.solve(Mq, np.dot(Q, x_new))
-        f1 = np.dot(D1, yq)
+            acc = 0.0
+            for j in range(N):
+                acc += Q[i, j] * x_new[j]
+            qz[i] = acc
+        for a in range(nb):
+            acc = 0.0
+            for i in range(nq):
+                acc += D[k + 1, a, i] * qz[i]
+            f1[a] = acc
+            for b in range(nb):
+                acc = 0.0
+                for i in range(nq):
+                    acc += D[k + 1, a, i] * QR[i, b]
+                Mf[a, b] = -acc
+            Mf[a, a] += 1.0
+        _small_solve(Mf, f1)
+        for i in range(nq):
+            acc = qz[i]
+            for b in range(nb):
+                acc += QR[i, b] * f1[b]
+            yq[i] = acc
         for i in range(N):
             acc = x_new[i]
             for j in range(nb):
