@@ -49,10 +49,10 @@ analysis:
   modes: {speed_rpm: 3000, count: 4}
   campbell: {start_rpm: 500, stop_rpm: 12000, points: 47}
   sweep: {start_rpm: 500, stop_rpm: 12000, points: 231}
-  # from 2000 rpm: below it the films' damping changes so steeply with speed (cyy 2e5 ->
-  # 7e4 N s/m over 500..1250 rpm) that the run-up's per-bin linearization in speed diverges
-  # (a rig with the same coefficients as its own speed tables does the same)
-  runup: {start_rpm: 2000, stop_rpm: 8000, duration_s: 5.0}
+  # from 500 rpm, where the films' damping changes steeply with speed (cyy 2e5 -> 7e4 N s/m
+  # over 500..1250 rpm): the run-up takes tabulated coefficients implicitly at each step's
+  # speed (tests/test_runup_speed_tables.py)
+  runup: {start_rpm: 500, stop_rpm: 8000, duration_s: 5.0}
   operating: {min_rpm: 2000, max_rpm: 6000, trip_rpm: 6600}
   # ASSUMED: the journals' own running clearance, 2 C = 0.16 mm diametral (the bearings'
   # radial_clearance above), is the clearance the response is judged against

@@ -34,3 +34,10 @@ def test_a_bad_or_contradicting_loop_is_refused(plant):
         rotorsim.stability(plant, [0.0], loop="on")
     with pytest.raises(InputError, match="avc: found True"):
         rotorsim.sweep(plant, [1000.0], avc=True, loop="open")
+
+
+def test_the_runup_takes_the_same_loop_argument(plant):
+    a = rotorsim.runup(plant, 0.0, 3000.0, 0.05, loop="open")
+    b = rotorsim.runup(plant, 0.0, 3000.0, 0.05, avc=False)
+    assert a.avc is False and b.avc is False
+    np.testing.assert_array_equal(a.envelope_m, b.envelope_m)

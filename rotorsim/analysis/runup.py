@@ -171,7 +171,8 @@ def _speed_profile(t, start_rpm, stop_rpm, duration_s, speed_rpm):
 
 def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool | None = None,
           speed_rpm=None, n_modes: int = 20, steps_per_cycle: int = 64, at=(), kernel: str = "numba",
-          progress=None, spin_acceleration: str = "gyroscopic", split: bool = True) -> RunupResult:
+          progress=None, spin_acceleration: str = "gyroscopic", split: bool = True,
+          loop: str | None = None) -> RunupResult:
     """Time-integrate the reduced closed loop through a run-up.
 
     ``speed_rpm`` optionally replaces the linear ramp by any function of time
@@ -185,6 +186,8 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     its run-ups) or ``off``.  A continuous controller of
     many states is advanced split from the plant (:mod:`rotorsim.analysis.runup_split`,
     the same recurrence at O(N) a step); ``split=False`` keeps the dense kernel.
+    ``loop`` ``"closed"`` or ``"open"`` (actuators attached, zero command); ``avc`` True/False
+    is its older alias; neither: closed when the rig has a controller.
 
     Returns
     -------
@@ -193,7 +196,7 @@ def runup(rig, start_rpm: float, stop_rpm: float, duration_s: float, avc: bool |
     if spin_acceleration not in SPIN_ACCELERATION:
         raise InputError([Problem("spin_acceleration", spin_acceleration,
                                   "one of " + ", ".join(SPIN_ACCELERATION), "runup()")])
-    plant = as_plant(rig, avc)
+    plant = as_plant(rig, avc, loop)
     problems = [Problem(key, value, expected, "arguments") for key, value, expected, bad in (
         ("start_rpm", start_rpm, "a finite speed >= 0", not (0.0 <= start_rpm < np.inf)),
         ("stop_rpm", stop_rpm, "a finite speed >= 0", not (0.0 <= stop_rpm < np.inf)),
