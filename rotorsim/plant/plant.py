@@ -34,11 +34,11 @@ class Plant(NotebookDisplay):
     Examples
     --------
     >>> import rotorsim
-    >>> plant = rotorsim.build(rotorsim.load_rig("rigs/nasa_lewis_avc.yaml"))
-    >>> plant.loop, plant.actuator_names
-    ('closed', ('ax1', 'ax2', 'ay1', 'ay2'))
-    >>> plant.input_names()[:3]
-    ['imbalance', 'ax1', 'ax2']
+    >>> plant = rotorsim.build(rotorsim.load_rig("rigs/amb_jeffcott.yaml"))
+    >>> plant.input_names()[:3], plant.output_names()[:2]
+    (['imbalance', 'm1x', 'm1y'], ['p1x', 'p1y'])
+    >>> plant.with_loop("open").closed, plant.closed
+    (False, True)
     """
 
     name: str
