@@ -63,7 +63,9 @@ def test_mangled_rigs_are_refused_or_run(seed):
     rng = random.Random(seed)
     bases = _bases()
     accepted = 0
-    for _ in range(150):
+    # 250 rigs: the shipped bases carry report keys now (operating, clearances, stages), more
+    # places a mangle is refused at, so more draws keep enough accepted rigs to run analyses on
+    for _ in range(250):
         data = _mangle(rng, rng.choice(bases))
         try:
             with warnings.catch_warnings():
