@@ -45,6 +45,23 @@ def _plugin_problem(actuator, found, expected: str) -> InputError:
                                f"{expected} (plug-in {cls.__module__}.{cls.__qualname__})")])
 
 
+def _plugin_raised(actuator, err: BaseException, called: str) -> InputError:
+    """The plug-in's own code raised: its failure, named as its own (traceback kept)."""
+    from rotorsim.plugin_failure import plugin_failure
+    cls = type(actuator)
+    return InputError([plugin_failure(cls, err, called, f"actuators of type {cls.type_name!r}")])
+
+
+def _raised_by_rotorsim(err: BaseException) -> bool:
+    """True if ``err`` was raised in rotorsim's own code: a StateSpace refusing non-finite
+    numbers or an improper channel refused by the realization is a bad value the plug-in
+    gave, worded as such, not a crash of the plug-in's code."""
+    tb = err.__traceback__
+    while tb is not None and tb.tb_next is not None:
+        tb = tb.tb_next
+    return tb is not None and tb.tb_frame.f_globals.get("__name__", "").startswith("rotorsim.")
+
+
 def _checked_response(actuator, s, hc, hm):
     """``(hc, hm)`` as arrays, or an InputError at the first non-finite value."""
     with np.errstate(all="ignore"):
@@ -67,8 +84,7 @@ def _wrap_transfer(method):
         except InputError:
             raise
         except Exception as err:  # the plug-in's own failure, named as its own
-            raise _plugin_problem(self, f"{type(err).__name__}: {err}",
-                                  "a transfer() that evaluates") from err
+            raise _plugin_raised(self, err, "transfer") from err
         return _checked_response(self, s, hc, hm)
     return transfer
 
@@ -91,8 +107,10 @@ def _checked_state_space(self, method):
     except InputError:
         raise
     except Exception as err:  # StateSpace refuses non-finite matrices with ValueError
-        raise _plugin_problem(self, f"{type(err).__name__}: {err}",
-                              "a finite state-space realization") from err
+        if _raised_by_rotorsim(err):
+            raise _plugin_problem(self, f"{type(err).__name__}: {err}",
+                                  "a finite state-space realization") from err
+        raise _plugin_raised(self, err, "state_space") from err
     if not isinstance(ss, StateSpace):
         raise _plugin_problem(self, repr(ss)[:120], "a state_space() that returns a StateSpace")
     return ss

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 import reprlib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 MAX_VALUE_CHARS = 200   # of a found value in a message: a 50 MB string is not echoed
 # control characters (ANSI escapes start with ESC) and lone surrogates: text with them
@@ -87,7 +87,8 @@ class InputError(Exception):
     def with_source(self, source: str) -> "InputError":
         """Return a copy whose problems name ``source`` where they named none."""
         return InputError([
-            p if p.source else Problem(p.key_path, p.value, p.expected, source)
+            # replace, not Problem(...): a subclass (a plug-in's failure) keeps its wording
+            p if p.source else replace(p, source=source)
             for p in self.problems
         ])
 

@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="rotorsim",
         description="Rotordynamics of rotor-bearing systems with active vibration control.")
     parser.add_argument("--version", action="version", version=f"rotorsim {__version__}")
-    parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks of internal errors and of a plug-in's own failures")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for module in _command_modules():
@@ -87,6 +87,10 @@ def main(argv: list[str] | None = None) -> int:
         with Elapsed(getattr(args, "command", None) or "command"):   # a line on a terminal past ~2 s
             return int(args.func(args) or 0)
     except InputError as err:
+        if args.debug:   # a plug-in's own failure: the traceback its author needs to find the line
+            for problem in err.problems:
+                if getattr(problem, "trace", ""):
+                    print(problem.trace, end="", file=sys.stderr)
         # problems found in a model (not in the file's text) carry no source: they are the rig's
         rig = getattr(args, "rig", None)
         report_input_error(err.with_source(rig) if isinstance(rig, str) else err)

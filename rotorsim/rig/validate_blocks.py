@@ -4,11 +4,13 @@ controller is in ``validate_controller``) and of the ``analysis`` defaults.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 
 from ..budget import MAX_SPEED_RPM
 from ..errors import MISSING, InputError, brief_repr
+from ..plugin_failure import PluginFailure, plugin_failure
 from .actuator_sign import check_motion_sign, split_allow_unstable
 from .types import DIRECTIONS, ActuatorSpec, Sensor, Station
 from .validate import Checker, item, join
@@ -134,9 +136,19 @@ def _known_types() -> str:
         return ""
 
 
-def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
-    """The plug-in model, or ``None`` after recording the plug-in's problems."""
+def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int, failed: dict | None = None):
+    """The plug-in model, or ``None`` after recording the plug-in's problems.
+
+    ``failed`` maps a type whose code raised (a :class:`PluginFailure`) to that problem's
+    index in ``ck``: the next actuator of that type joins the one message, naming every
+    actuator, rather than running the failing code and repeating it once per actuator.
+    """
     path = item("actuators", i)
+    if failed is not None and kind in failed:
+        k = failed[kind]
+        ck.problems[k] = replace(ck.problems[k], key_path=f"{ck.problems[k].key_path}, {path}")
+        return None
+    before = len(ck.problems)
     try:
         cls = get_type(kind)
     except KeyError as err:
@@ -156,6 +168,10 @@ def _build_model(ck: Checker, get_type, kind: str, params: dict, i: int):
     if key is not None and key in _MODELS:
         return _MODELS[key]
     model = _new_model(ck, cls, kind, params, allowed, path)
+    if failed is not None:
+        raised = [k for k in range(before, len(ck.problems)) if isinstance(ck.problems[k], PluginFailure)]
+        if raised:
+            failed[kind] = raised[0]
     if model is not None and key is not None:
         if len(_MODELS) >= MODEL_MEMO_SIZE:
             _MODELS.pop(next(iter(_MODELS)))
@@ -185,9 +201,8 @@ def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
         return None
     except KeyboardInterrupt:
         raise
-    except BaseException as err:  # SystemExit too: a plug-in's failure is the rig's problem
-        ck.add(join(path, "params"), params,
-               f"parameters a {kind!r} model can be built from ({type(err).__name__}: {err})")
+    except BaseException as err:  # SystemExit too: the plug-in's code failed, not the rig's numbers
+        ck.problems.append(plugin_failure(cls, err, "from_params", path, ck.source))
         return None
     if not isinstance(model, cls):   # None would drop the actuator silently
         ck.add(join(path, "type"), kind, f"a plug-in whose from_params returns a {cls.__name__} "
@@ -205,6 +220,12 @@ def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
         reason = "" if finite else "a non-finite frequency response"
     except KeyboardInterrupt:
         raise
+    except InputError as err:
+        own = [p for p in err.problems if isinstance(p, PluginFailure)]
+        if own:    # the plug-in's code raised (actuators/base.py named it): told as such, here
+            ck.problems.extend(replace(p, key_path=path, source=ck.source) for p in own)
+            return None
+        finite, reason = False, f"{type(err).__name__}: {err}"
     except BaseException as err:  # any failure of a plug-in's model is the rig's problem
         finite, reason = False, f"{type(err).__name__}: {err}"
     if not finite and "improper" in reason:
@@ -249,6 +270,7 @@ def check_actuators(ck: Checker, data: dict, length, housed: dict):
     entries = ck.sequence(data, "actuators", "", "a list of actuators")
     out, seen = [], set()
     get_type = _actuator_registry(ck) if entries else None
+    failed: dict = {}    # type name -> index of its PluginFailure in ck.problems
     for i, raw in enumerate(entries or ()):
         path = item("actuators", i)
         entry = ck.mapping(raw, path, "an actuator {name, type, x or on, direction, params}")
@@ -267,7 +289,7 @@ def check_actuators(ck: Checker, data: dict, length, housed: dict):
         params = ck.mapping(params, join(path, "params"), "a mapping of actuator parameters")
         model = None
         if kind is not None and params is not None and get_type is not None:
-            model = _build_model(ck, get_type, kind, params, i)
+            model = _build_model(ck, get_type, kind, params, i, failed)
         limits = _limits(ck, entry, path)
         if None not in (name, kind, station, direction, params, model, limits):
             out.append(ActuatorSpec(name=name, type=kind, station=station,
