@@ -9,6 +9,13 @@ from ..errors import InputError, Problem
 from .common import add_output_options, add_set_option, emit_result, finite_float, load_cli_rig
 
 DEFAULT_F = np.logspace(0.0, np.log10(5.0e4), 301)  # 1 Hz .. 50 kHz
+SCALE_F = np.logspace(-1.0, 5.0, 3000)               # where a channel's scale is read
+# A value this small against its channel's scale (the largest |H| from 0.1 Hz to 100 kHz)
+# is round-off, shown as 0: a static gain read from a realization whose channels share
+# poles (balance(minreal(...))) carries errors of a few eps times the channel's size (seen:
+# 4.7e-10 N/m against 2.4e6 N/m, 2e-16 relative); 1e-9 leaves room for ill-conditioning and
+# is far below any gain that matters next to the channel's own.
+ZERO_RTOL = 1e-9
 
 
 def add_parser(sub) -> None:
@@ -25,9 +32,10 @@ def add_parser(sub) -> None:
 class ActuatorReport:
     """What ``rotorsim actuator`` shows about one actuator."""
 
-    def __init__(self, name: str, type_name: str, model, f_hz: np.ndarray):
+    def __init__(self, name: str, type_name: str, model, f_hz: np.ndarray, listed: bool = False):
         self.name, self.type_name, self.model = name, type_name, model
         self.f_hz = np.asarray(f_hz, dtype=float)
+        self.listed = listed      # frequencies the user asked for: their responses are printed
         sys = model.state_space()
         self.order = sys.n_states
         from rotorsim.lti import pole_table
@@ -37,6 +45,7 @@ class ActuatorReport:
         self.hc, self.hm = model.frequency_response(self.f_hz)
         grid = np.logspace(-1.0, 5.0, 3000)
         self.active = model.active_bands(grid) if hasattr(model, "active_bands") else []
+        self.scale = tuple(float(np.max(np.abs(h))) for h in model.frequency_response(SCALE_F))
 
     def to_dict(self) -> dict:
         from rotorsim.lti import bode
@@ -65,6 +74,7 @@ class ActuatorReport:
         lines = [f"actuator {self.name} (type {self.type_name}), order {self.order}"]
         hc0, hm0 = self.static
         if hc0 is not None:
+            hc0, hm0 = (shown(v, scale) for v, scale in zip(self.static, self.scale))
             lines.append(f"static gains: force/command {hc0:.6g} N/V, force/motion {hm0:.6g} N/m")
         lines.append("poles:" if self.poles else "poles: none (static device)")
         for p in self.poles:
@@ -74,7 +84,21 @@ class ActuatorReport:
         for lo, hi in self.active:
             lines.append(f"note: with zero command it feeds power into the station between"
                          f" {lo:.4g} and {hi:.4g} Hz (not passive there)")
+        if self.listed:
+            lines += self._response_lines()
         return "\n".join(lines)
+
+    def _response_lines(self) -> list[str]:
+        from rotorsim.lti import bode
+        (mc, pc), (mm, pm) = bode(self.hc), bode(self.hm)
+        lines = ["response:  frequency Hz   |force/command| N/V  phase deg   |force/motion| N/m  phase deg"]
+        for f, *row in zip(self.f_hz, mc, pc, mm, pm):
+            cells = []
+            for mag, ph, scale in ((row[0], row[1], self.scale[0]), (row[2], row[3], self.scale[1])):
+                mag = shown(mag, scale)
+                cells += [f"{mag:19.6g}", f"{ph:10.2f}" if mag else f"{'-':>10}"]   # a zero has no phase
+            lines.append(f"           {f:12.6g}  {cells[0]}  {cells[1]}  {cells[2]}  {cells[3]}")
+        return lines
 
     def plot(self):
         from rotorsim.lti.plotting import bode_figure
@@ -82,6 +106,11 @@ class ActuatorReport:
             ("force / command", "N/V", [(self.name, self.hc, None)]),
             ("force / motion", "N/m", [(self.name, self.hm, None)]),
         ], title=f"actuator {self.name} ({self.type_name})")
+
+
+def shown(value: float, scale: float) -> float:
+    """``value`` as printed: 0 if it is round-off against its channel's ``scale`` (ZERO_RTOL)."""
+    return 0.0 if abs(value) <= ZERO_RTOL * scale else value
 
 
 def magnetic_bearing_data(model) -> dict:
@@ -131,5 +160,5 @@ def run(args: argparse.Namespace) -> int:
         raise InputError([Problem("NAME", args.name, f"an actuator of the rig (it has: {known})",
                                   "command line")])
     spec = by_name[args.name]
-    report = ActuatorReport(spec.name, spec.type, spec.model, f)
+    report = ActuatorReport(spec.name, spec.type, spec.model, f, listed=args.freq_hz is not None)
     return emit_result(report, args, f"actuator_{spec.name}")
