@@ -54,9 +54,10 @@ class FrequencyResponse(NotebookDisplay):
 
     def summary(self) -> str:
         k = int(np.argmax(np.abs(self.value)))
-        return (f"{self.rig_name}: {self.output} / {self.input} at {self.speed_rpm:g} rpm, loop {self.loop}, "
-                f"{self.freq_hz[0]:g}..{self.freq_hz[-1]:g} Hz ({self.freq_hz.size} points): peak "
-                f"{abs(self.value[k]):.4e} at {self.freq_hz[k]:g} Hz")
+        unit = f" {self.unit}" if self.unit else ""
+        return (f"{self.rig_name}: {self.output} / {self.input}{f' ({self.unit})' if self.unit else ''} at "
+                f"{self.speed_rpm:g} rpm, loop {self.loop}, {self.freq_hz[0]:g}..{self.freq_hz[-1]:g} Hz "
+                f"({self.freq_hz.size} points): peak {abs(self.value[k]):.4e}{unit} at {self.freq_hz[k]:g} Hz")
 
     def plot(self):
         from ..plots.frf import plot_frf
