@@ -2,7 +2,7 @@
 
     python -m benchmarks                 # all sizes, rotorsim only
     python -m benchmarks --peer ross     # the same run, plus ROSS in its own venv, with ratios
-    python -m benchmarks --quick         # small sizes, few runs: a smoke test
+    python -m benchmarks --quick         # small sizes, few runs: a smoke test (results/quick/)
     python -m benchmarks --out DIR       # where latest.json and scaling.png go
 
 Timing: each case is prepared untimed (rig validation, model and matrices for the
@@ -45,7 +45,8 @@ def parse(argv):
     p = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.splitlines()[0])
     p.add_argument("--quick", action="store_true", help="small sizes and few runs (smoke test)")
     p.add_argument("--peer", choices=("ross",), help="also time the same rotors in ROSS")
-    p.add_argument("--out", default=os.path.join(HERE, "results"), help="output folder")
+    p.add_argument("--out", default=None, help="output folder (default benchmarks/results/, "
+                   "with --quick benchmarks/results/quick/, which git ignores)")
     p.add_argument("--sizes", type=int, nargs="+", help="element counts (even), overriding the defaults")
     p.add_argument("--analyses", nargs="+", choices=cases.ANALYSES, default=list(cases.ANALYSES))
     p.add_argument("--repeats", type=int, default=None, help="timed runs per case (default 7, quick 3)")
@@ -53,6 +54,24 @@ def parse(argv):
     p.add_argument("--no-memory", action="store_true", help="skip the per-case memory subprocesses")
     p.add_argument("--no-cli", action="store_true", help="skip the cold-process CLI timing")
     return p.parse_args(argv)
+
+
+def output_folder(args) -> str:
+    """Where the run writes, created.  A quick run's numbers are a smoke test, comparable to
+    nothing in the README: unless ``--out`` says otherwise they go to ``results/quick/``,
+    which carries its own ``.gitignore`` (so the committed results are never overwritten by
+    one, and it is never committed by mistake)."""
+    if args.out is not None:
+        out = args.out
+    elif args.quick:
+        out = os.path.join(HERE, "results", "quick")
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, ".gitignore"), "w") as f:
+            f.write("# written by python -m benchmarks --quick: smoke-test numbers, never committed\n*\n")
+    else:
+        out = os.path.join(HERE, "results")
+    os.makedirs(out, exist_ok=True)
+    return out
 
 
 def run_rotorsim(sizes, analyses, repeats, budget):
@@ -150,7 +169,7 @@ def main(argv=None) -> int:
     sizes = sorted(args.sizes or (R.QUICK_SIZES if args.quick else R.SIZES))
     repeats = args.repeats or (3 if args.quick else 7)
     budget = args.budget or (2.0 if args.quick else 20.0)
-    os.makedirs(args.out, exist_ok=True)
+    args.out = output_folder(args)
     t_start = time.perf_counter()
     load_start = os.getloadavg()
     results = {"generated_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
