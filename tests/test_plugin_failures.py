@@ -44,10 +44,21 @@ class BadChannels(Actuator):
         raise ValueError("coil table not loaded")
 
 
+class BadStructure(BadChannels):
+    type_name = "test_bad_structure"
+
+    def channels(self):
+        return tf([1.0], [1.0]), tf([0.0], [1.0])
+
+    def structure(self):
+        raise KeyError("armature")
+
+
 @pytest.fixture(autouse=True)
 def bad_plugins(monkeypatch):
     monkeypatch.setitem(registry.BUILTINS, "test_bad_from_params", f"{__name__}:BadFromParams")
     monkeypatch.setitem(registry.BUILTINS, "test_bad_channels", f"{__name__}:BadChannels")
+    monkeypatch.setitem(registry.BUILTINS, "test_bad_structure", f"{__name__}:BadStructure")
 
 
 def rig_file(tmp_path, kind):
@@ -63,6 +74,7 @@ def rig_file(tmp_path, kind):
 @pytest.mark.parametrize("kind,cls,error,method", [
     ("test_bad_from_params", "BadFromParams", "ZeroDivisionError: float division by zero", "from_params"),
     ("test_bad_channels", "BadChannels", "ValueError: coil table not loaded", "channels"),
+    ("test_bad_structure", "BadStructure", "KeyError: 'armature'", "structure"),
 ])
 def test_one_message_per_type_worded_as_the_plugins_failure(tmp_path, capsys, kind, cls, error, method):
     path, n = rig_file(tmp_path, kind)

@@ -237,7 +237,14 @@ def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
         ck.add(join(path, "params"), params, "parameters whose state-space realization and "
                f"frequency response are finite (evaluating them gave {reason})")
         return None
-    attached = _structure_problem(model)
+    try:
+        declared = model.structure() if callable(getattr(model, "structure", None)) else {}
+    except KeyboardInterrupt:
+        raise
+    except BaseException as err:   # the plug-in's code, not its numbers
+        ck.problems.append(plugin_failure(cls, err, "structure", path, ck.source))
+        return None
+    attached = _structure_problem(declared)
     if attached:
         ck.add(join(path, "type"), kind, attached)
         return None
@@ -246,16 +253,10 @@ def _new_model(ck: Checker, cls, kind: str, params: dict, allowed, path: str):
     return model
 
 
-def _structure_problem(model) -> str:
-    """Why a model's ``structure()`` cannot join the rotor's matrices ("" if it can)."""
+def _structure_problem(declared) -> str:
+    """Why what a model's ``structure()`` gave cannot join the rotor's matrices ("" if it can)."""
     what = ("a plug-in whose structure() gives {mass: kg >= 0, stiffness: N/m, damping: N s/m}, "
             "finite numbers")
-    try:
-        declared = model.structure() if callable(getattr(model, "structure", None)) else {}
-    except KeyboardInterrupt:
-        raise
-    except BaseException as err:
-        return f"{what} (it raised {type(err).__name__}: {err})"
     if not isinstance(declared, dict) or not set(declared) <= {"mass", "stiffness", "damping"}:
         return f"{what} (it gave {brief_repr(declared)})"
     for key, value in declared.items():
