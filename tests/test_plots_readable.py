@@ -43,3 +43,45 @@ def test_campbell_harmonic_label_is_inside_the_axes(top_hz):
     assert axbox.y0 <= box.y0 and box.y1 <= axbox.y1 + 0.5
     import matplotlib.pyplot as plt
     plt.close(fig)
+
+
+def _closed_loop(n_rotor=22):
+    from rotorsim.analysis.closed_loop_campbell import ClosedLoopCampbellResult, Track
+    s = [0.0, 6000.0, 12000.0]
+    tracks = []
+    for m in range(n_rotor):
+        z = [0.01 * (m + 1)] * 3
+        if m == 8:
+            z = [0.006, 0.00066, 0.002]     # the NASA Lewis rig's least-damped mode 9
+        tracks.append(Track(label=f"rotor mode {m + 1}", part="rotor", speed_rpm=s,
+                            frequency_hz=[50.0 * (m + 1), 50.0 * (m + 1) + 5, 50.0 * (m + 1) + 9],
+                            damping_ratio=z, share=[1.0] * 3, observability=[0.5] * 3,
+                            controllability=[0.5] * 3, best_sensor=["p"] * 3, best_actuator=["a"] * 3))
+    tracks.append(Track(label="controller", part="controller", speed_rpm=s, frequency_hz=[0.0] * 3,
+                        damping_ratio=[1.0] * 3, share=[1.0] * 3, observability=[0.0] * 3,
+                        controllability=[0.0] * 3, best_sensor=[""] * 3, best_actuator=[""] * 3))
+    return ClosedLoopCampbellResult(speed_rpm=np.array(s), tracks=tracks, rig_name="t")
+
+
+def test_closed_loop_campbell_rotor_tracks_all_look_different_and_legend_says_frequencies():
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgb
+    fig = _closed_loop().plot()
+    ax_f = fig.axes[0]
+    rotor = [ln for ln in ax_f.get_lines() if ln.get_label().startswith("rotor mode")]
+    assert len(rotor) == 22
+    looks = {(to_rgb(ln.get_color()), str(ln.get_linestyle())) for ln in rotor}
+    assert len(looks) == 22            # tab20 alone would repeat modes 1 and 21
+    labels = _legend_labels(ax_f)
+    assert labels[0] == "rotor mode 1: 50->59 Hz" and labels[8] == "rotor mode 9: 450->459 Hz"
+    assert labels[-1] == "controller"
+    plt.close(fig)
+
+
+def test_closed_loop_campbell_writes_the_least_damped_value():
+    import matplotlib.pyplot as plt
+    fig = _closed_loop().plot()
+    ax_z = fig.axes[1]
+    (note,) = [t.get_text() for t in ax_z.texts if "least damped" in t.get_text()]
+    assert "rotor mode 9" in note and "0.00066" in note and "6000 rpm" in note
+    plt.close(fig)
