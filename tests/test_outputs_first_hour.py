@@ -46,6 +46,10 @@ def test_phase_plot_is_unwrapped():
     ax_p = fig.axes[1]
     for line, r in zip(ax_p.get_lines(), res.readings.T):
         y = np.asarray(line.get_ydata(), float)
+        # issue 23 item 10: no phase where the amplitude is zero (0 rpm), where it is undefined
+        defined = np.abs(r) > 1e-9 * np.abs(r).max()
+        assert not defined.all() and np.all(np.isnan(y[~defined]))
+        y, r = y[defined], r[defined]
         assert np.all(np.isfinite(y)) and np.all(np.abs(np.diff(y)) < 180.0)   # no jump anywhere
         raw = np.rad2deg(np.angle(r))
         # the same angle everywhere (mod 360), counted independently of the plot code

@@ -85,3 +85,43 @@ def test_closed_loop_campbell_writes_the_least_damped_value():
     (note,) = [t.get_text() for t in ax_z.texts if "least damped" in t.get_text()]
     assert "rotor mode 9" in note and "0.00066" in note and "6000 rpm" in note
     plt.close(fig)
+
+
+def _sweep():
+    from rotorsim.analysis.sweep import SweepResult
+    from rotorsim.plant.stations import Probe
+    s = np.linspace(0.0, 6000.0, 13)
+    w = s * np.pi / 30.0
+    # a single-mode response ~ w^2 / (wn^2 - w^2 + 2i zeta wn w): zero at 0 rpm exactly
+    wn, zeta = 300.0, 0.05
+    x = 1e-6 * w**2 / (wn**2 - w**2 + 2j * zeta * wn * w)
+    probes = [Probe("px", None, "x", np.array([0]), np.array([1.0])),
+              Probe("py", None, "y", np.array([1]), np.array([1.0]))]
+    return SweepResult(speed_rpm=s, node_positions=np.zeros(0), node_x=np.zeros((13, 0)),
+                       node_y=np.zeros((13, 0)), probes=probes,
+                       readings=np.column_stack([x, -1j * x]), rig_name="t")
+
+
+def test_sweep_phase_is_not_drawn_where_the_amplitude_is_zero():
+    import matplotlib.pyplot as plt
+    from rotorsim.plots.sweep import masked_phase_deg
+    r = _sweep().readings
+    ph = masked_phase_deg(r[:, 1])
+    assert np.isnan(ph[0]) and np.all(np.isfinite(ph[1:]))
+    # independent: the y reading lags x by exactly 90 deg wherever it is defined
+    np.testing.assert_allclose(masked_phase_deg(r[:, 0])[1:] - ph[1:], 90.0, atol=1e-9)
+    fig = _sweep().plot()
+    for line in fig.axes[1].get_lines():
+        y = np.asarray(line.get_ydata(), float)
+        assert np.isnan(y[0]) and np.all(np.isfinite(y[1:]))
+    plt.close(fig)
+
+
+def test_sweep_x_and_y_of_one_station_look_different():
+    import matplotlib.pyplot as plt
+    fig = _sweep().plot()
+    px, py = [ln for ln in fig.axes[0].get_lines() if ln.get_label() in ("px", "py")]
+    assert px.get_color() == py.get_color()                 # one station, one colour
+    assert px.get_linestyle() == "-" and py.get_linestyle() == "--"
+    assert px.get_linewidth() > py.get_linewidth()          # the dashed y is seen over the x
+    plt.close(fig)
