@@ -125,3 +125,46 @@ def test_sweep_x_and_y_of_one_station_look_different():
     assert px.get_linestyle() == "-" and py.get_linestyle() == "--"
     assert px.get_linewidth() > py.get_linewidth()          # the dashed y is seen over the x
     plt.close(fig)
+
+
+def _single_mode(r, zeta):
+    # imbalance response of a single mode: r^2 / |1 - r^2 + 2i zeta r|, r = speed / critical
+    return r**2 / np.abs(1 - r**2 + 2j * zeta * r)
+
+
+def test_fig16_largest_is_a_peak_only_when_resolved():
+    from rotorsim.reproduce.fig16 import largest, largest_sentence
+    zeta = 0.05
+    r = np.linspace(0.0, 2.0, 4001)
+    m = largest(r * 6000.0, _single_mode(r, zeta))
+    assert m["resolved_peak"] and not m["at_range_end"]
+    # the maximum of r^2/|1 - r^2 + 2i zeta r| is at r = 1/sqrt(1 - 2 zeta^2), 1/(2 zeta sqrt(1 - zeta^2)) high
+    assert m["at_rpm"] == pytest.approx(6000.0 / np.sqrt(1 - 2 * zeta**2), abs=1.5)
+    assert m["amplitude_m"] == pytest.approx(1 / (2 * zeta * np.sqrt(1 - zeta**2)), rel=1e-6)
+    assert "peak" in largest_sentence("without AVC", m) and "no peak" not in largest_sentence("x", m)
+
+
+def test_fig16_names_a_range_end_maximum_as_such():
+    from rotorsim.reproduce.fig16 import largest, largest_sentence
+    r = np.linspace(0.0, 0.95, 400)           # the range stops short of the critical speed
+    m = largest(r * 6000.0, _single_mode(r, 0.05))
+    assert not m["resolved_peak"] and m["at_range_end"] and m["at_rpm"] == pytest.approx(5700.0)
+    text = largest_sentence("with AVC", m)
+    assert text.startswith("with AVC: largest") and "at the range end" in text and "no peak in the range" in text
+    # a broad top just inside the range end (the NASA Lewis rig with AVC: 11940 of 12000 rpm)
+    m = largest(np.linspace(0, 1.0, 50), np.r_[np.linspace(0, 1.0, 47), 0.9999, 0.9998, 0.9997])
+    assert not m["resolved_peak"] and not m["at_range_end"]
+    assert "% above the range end" in largest_sentence("with AVC", m)
+
+
+def test_fig16_csv_columns_follow_the_scheme():
+    import re
+    from rotorsim.reproduce.fig16 import Fig16
+    f = Fig16.__new__(Fig16)                  # the table only: no sweeps needed
+    f.station, f.speeds = "disk_x", np.array([0.0, 1.0])
+    f.steady_off = f.steady_on = np.zeros(2)
+    f.runups = {True: (np.array([0.0, 1.0]), np.zeros(2), None)}
+    header, rows = f.csv_table()
+    assert header == ["speed_rpm", "disk_x_steady_without_avc_amplitude_m", "disk_x_steady_with_avc_amplitude_m",
+                      "disk_x_runup_with_avc_envelope_m"]
+    assert all(re.fullmatch(r"[A-Za-z0-9._-]+_(m|rpm)", h) for h in header)

@@ -19,6 +19,45 @@ NAME = "fig16"
 TAKES_RIG = True
 DEFAULT_RIG = "nasa_lewis_avc"  # a shipped rig, found through rotorsim.shipped_rig
 MIL = 25.4e-6
+HALF_POWER = 2 ** -0.5
+
+
+def largest(speeds, y) -> dict:
+    """Where a curve is largest and whether that is a resolved peak.
+
+    A maximum is a peak (a resonance seen whole) when the curve falls to the half-power
+    level, 1/sqrt(2) of it, on both sides inside the range: the criterion of the
+    half-power bandwidth (e.g. Friswell et al., Dynamics of Rotating Machines, 2010,
+    sec. 5.6).  Otherwise it is the largest value of a curve still near its top at a
+    range end, and calling it "the peak" would claim the response falls past it.
+
+    Examples
+    --------
+    >>> largest([0, 1, 2, 3], [0.0, 1.0, 0.2, 0.1])["resolved_peak"]
+    True
+    >>> d = largest([0, 1, 2, 3], [0.0, 0.5, 0.9, 1.0])
+    >>> d["resolved_peak"], d["at_range_end"], d["at_rpm"]
+    (False, True, 3.0)
+    """
+    s, y = np.asarray(speeds, float), np.asarray(y, float)
+    k = int(np.argmax(y))
+    level = HALF_POWER * y[k]
+    falls_before, falls_after = bool(np.any(y[:k] <= level)), bool(np.any(y[k + 1:] <= level))
+    end = 0 if falls_after and not falls_before else -1     # the end the curve stays high at
+    return {"amplitude_m": float(y[k]), "at_rpm": float(s[k]), "resolved_peak": falls_before and falls_after,
+            "at_range_end": k in (0, y.size - 1), "range_end_rpm": float(s[end]),
+            "range_end_m": float(y[end])}
+
+
+def largest_sentence(label: str, m: dict) -> str:
+    """One summary line for :func:`largest`'s ``m``: "peak" only for a resolved peak."""
+    amp = f"{m['amplitude_m'] * 1e6:.2f} um ({m['amplitude_m'] / MIL:.3f} mil) at {m['at_rpm']:.0f} rpm"
+    if m["resolved_peak"]:
+        return f"{label}: peak {amp}"
+    where = ("at the range end" if m["at_range_end"] else
+             f"{100 * (1 - m['range_end_m'] / m['amplitude_m']):.2g} % above the range end "
+             f"({m['range_end_m'] * 1e6:.2f} um at {m['range_end_rpm']:.0f} rpm)")
+    return f"{label}: largest {amp}, {where}: no peak in the range (no half-power fall past it)"
 
 
 def add_arguments(parser) -> None:
@@ -93,6 +132,9 @@ class Fig16:
             "min_damping_ratio": float(np.min(self.stability.damping_ratio)),
             "station": self.station,
             "peak_ratio": float(self.steady_on.max() / self.steady_off.max()),
+            # "peak_*" above are the largest values; these say whether each is a resolved peak
+            "largest_without_avc": largest(self.speeds, self.steady_off),
+            "largest_with_avc": largest(self.speeds, self.steady_on),
             "open_loop_stable": bool(self.stability_off.stable),
             "unstable_ranges_rpm": [list(r) for r in self.stability.unstable_ranges],
             "max_command_v": None if self.commands_on is None else float(np.nanmax(self.commands_on)),
@@ -101,6 +143,7 @@ class Fig16:
         for avc, (s, env, r) in self.runups.items():
             key = "runup_with_avc" if avc else "runup_without_avc"
             d[key] = {"peak_m": float(env.max()), "at_rpm": float(s[np.argmax(env)]),
+                      "largest": largest(s, env),
                       "time_step_s": r.time_step_s, "reduced_coordinates": r.reduced_size}
         if self.reduction is not None:
             d["reduction_vs_full"] = {"max_critical_speed_error": self.reduction.max_critical_speed_error,
@@ -108,9 +151,14 @@ class Fig16:
         return d
 
     def csv_table(self):
-        header = ["speed_rpm", "steady_without_avc_m", "steady_with_avc_m"]
+        from rotorsim.columns import column
+
+        # <station>_<quantity>_<unit> (rotorsim/columns.py): the station is the plotted sensor
+        header = ["speed_rpm", column(self.station, "steady_without_avc_amplitude_m"),
+                  column(self.station, "steady_with_avc_amplitude_m")]
         cols = [self.speeds, self.steady_off, self.steady_on]
-        for avc, label in ((False, "runup_without_avc_m"), (True, "runup_with_avc_m")):
+        for avc, label in ((False, column(self.station, "runup_without_avc_envelope_m")),
+                           (True, column(self.station, "runup_with_avc_envelope_m"))):
             if avc in self.runups:
                 s, env, _ = self.runups[avc]
                 header.append(label)
@@ -129,6 +177,14 @@ class Fig16:
             a, b, T = self.ramp
             ax.plot(s, env / MIL, color=color, lw=0.9, alpha=0.85,
                     label=f"{label}: {a:.0f} to {b:.0f} rpm in {T:g} s")
+        for y, name, xytext in ((self.steady_off, "without AVC", (-14, -4)), (self.steady_on, "with AVC", (-40, 30))):
+            m = largest(self.speeds, y)
+            what = f"{name}: " + ("peak" if m["resolved_peak"] else "largest, at the range end (no peak in range)")
+            ax.plot([m["at_rpm"]], [m["amplitude_m"] / MIL], "o", ms=6, mfc="none", mec="tab:purple", zorder=4)
+            ax.annotate(f"{what}: {m['amplitude_m'] / MIL:.3f} mil at {m['at_rpm']:.0f} rpm",
+                        (m["at_rpm"], m["amplitude_m"] / MIL), xytext=xytext, textcoords="offset points",
+                        ha="right", va="center", fontsize=8, color="tab:purple",
+                        arrowprops=dict(arrowstyle="-", color="tab:purple", lw=0.6, relpos=(1.0, 0.5)))
         ax.set_xlabel("rotor speed (rpm)")
         ax.set_ylabel(f"amplitude at {self.station} (mil, 0-peak)")
         ax.set_title("Fig. 16 (surrogate rig): imbalance response with and without AVC\n"
@@ -149,9 +205,9 @@ class Fig16:
             f"Fig. 16 reproduction: {self.rig_name}",
             f"  station {self.station}; steady state over {self.speeds[0]:.0f}..{self.speeds[-1]:.0f} rpm",
             f"  critical speed (peak without AVC): {d['critical_speed_rpm']:.0f} rpm",
-            f"  peak without AVC: {d['peak_without_avc_m'] * 1e6:8.2f} um ({d['peak_without_avc_m'] / MIL:.3f} mil)",
-            f"  peak with AVC:    {d['peak_with_avc_m'] * 1e6:8.2f} um ({d['peak_with_avc_m'] / MIL:.3f} mil)"
-            f"   ratio {d['peak_ratio']:.3f}",
+            "  " + largest_sentence("without AVC", d["largest_without_avc"]),
+            "  " + largest_sentence("with AVC", d["largest_with_avc"]),
+            f"  largest with AVC / largest without: {d['peak_ratio']:.3f}",
             f"  closed loop stable over the range: {d['closed_loop_stable']}; least damping ratio "
             f"(poles up to 2 kHz) {d['min_damping_ratio']:.5f}",
             f"  open loop (actuators passive) stable: {d['open_loop_stable']}",
@@ -160,7 +216,7 @@ class Fig16:
             lines.append(f"  largest actuator command (steady state): {d['max_command_v']:.1f} V")
         for key, label in (("runup_without_avc", "run-up without AVC"), ("runup_with_avc", "run-up with AVC")):
             if key in d:
-                lines.append(f"  {label}: peak {d[key]['peak_m'] * 1e6:.2f} um at {d[key]['at_rpm']:.0f} rpm "
+                lines.append(f"  {largest_sentence(label, d[key]['largest'])} "
                              f"(step {d[key]['time_step_s']:.2e} s, {d[key]['reduced_coordinates']} rotor coordinates)")
         if "reduction_vs_full" in d:
             r = d["reduction_vs_full"]
