@@ -168,3 +168,39 @@ def test_fig16_csv_columns_follow_the_scheme():
     assert header == ["speed_rpm", "disk_x_steady_without_avc_amplitude_m", "disk_x_steady_with_avc_amplitude_m",
                       "disk_x_runup_with_avc_envelope_m"]
     assert all(re.fullmatch(r"[A-Za-z0-9._-]+_(m|rpm)", h) for h in header)
+
+
+def _study(constraints):
+    from rotorsim.study.result import StudyResult
+    rows = [{"case": k, "status": "ok", "controller.kp": float(k), "sweep.disk_x.peak_amplitude_m": 1e-5 * (k + 1),
+             "stability.least_damping_ratio": 1e-3 * (k + 1)} for k in range(4)]
+    return StudyResult(rows=rows, varied=["controller.kp"], columns=list(rows[0]), best=0,
+                       objective="sweep.disk_x.peak_amplitude_m", constraints=constraints, source="command line")
+
+
+def test_study_figure_title_names_the_objective_and_every_constraint():
+    import matplotlib.pyplot as plt
+    rules = (("stability.least_damping_ratio", ">=", 0.0006), ("margins.sensitivity_peak", "<=", 3.0),
+             ("margins.gain_margin_db", ">=", 6.0))
+    fig = _study(rules).plot()
+    title = fig._suptitle.get_text()
+    assert title.startswith("command line: 4 cases; least sweep.disk_x.peak_amplitude_m")
+    for rule in ("stability.least_damping_ratio >= 0.0006", "margins.sensitivity_peak <= 3",
+                 "margins.gain_margin_db >= 6"):
+        assert rule in title
+    from rotorsim.plots.base import MAX_LINE_CHARS
+    assert max(map(len, title.split("\n"))) <= MAX_LINE_CHARS     # not cut by the figure's shortening
+    plt.close(fig)
+    fig = _study(()).plot()
+    assert "subject to" not in fig._suptitle.get_text()
+    plt.close(fig)
+
+
+def test_study_scatter_draws_the_bound_of_a_constrained_result():
+    import matplotlib.pyplot as plt
+    fig = _study((("stability.least_damping_ratio", ">=", 0.0006),)).plot()
+    damping_ax = fig.axes[1]                  # second headline: the least damping
+    bounds = [ln for ln in damping_ax.get_lines() if ln.get_label() == ">= 0.0006"]
+    assert len(bounds) == 1 and list(bounds[0].get_ydata()) == [0.0006, 0.0006]
+    assert not [ln for ln in fig.axes[0].get_lines() if ln.get_label().startswith(">=")]
+    plt.close(fig)

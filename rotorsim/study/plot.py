@@ -77,9 +77,30 @@ def _gain_map(result, heads):
         ax.set_xlabel(kx)
         ax.set_ylabel(ky)
         ax.set_title(name, fontsize=9)
-    fig.suptitle(f"{result.source}: {len(result.rows)} cases", fontsize=10)
+    fig.suptitle(study_title(result), fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def study_title(result, width: int = 86) -> str:
+    """"SOURCE: N cases", then what was sought: "least OBJECTIVE subject to C >= B, ..."
+    (a tuning's figure without its constraints could not be told from another's), the
+    constraints broken into lines that fit the figure."""
+    head = f"{result.source}: {len(result.rows)} cases"
+    if result.objective:
+        head += f"; least {result.objective}"
+    rules = [f"{c} {op} {b:g}" if isinstance(b, (int, float)) else f"{c} {op} {b}"
+             for c, op, b in result.constraints]
+    if not rules:
+        return head
+    lines, line = [head], "subject to"
+    for k, rule in enumerate(rules):
+        piece = f" {rule}" + ("," if k < len(rules) - 1 else "")
+        if len(line) + len(piece) > width and line != "subject to":
+            lines.append(line)
+            line = " "
+        line += piece
+    return "\n".join(lines + [line])
 
 
 def _scatter(result, heads):
@@ -99,10 +120,14 @@ def _scatter(result, heads):
             if result.best is not None:
                 b = result.rows[result.best]
                 ax.plot([b[key]], [b[name]], "*", color="tab:orange", mec="k", ms=12)
+            for c, op, b in result.constraints:
+                if c == name and isinstance(b, (int, float)):     # the bound this result must meet
+                    ax.axhline(b, color="tab:red", ls="--", lw=0.9, label=f"{op} {b:g}")
+                    ax.legend(fontsize=7, loc="best")
             ax.set_xlabel(key, fontsize=8)
             if j == 0:
                 ax.set_ylabel(name, fontsize=8)
             ax.grid(alpha=0.3)
-    fig.suptitle(f"{result.source}: {len(result.rows)} cases", fontsize=10)
+    fig.suptitle(study_title(result), fontsize=10)
     fig.tight_layout()
     return fig
