@@ -282,3 +282,19 @@ def test_check_gives_the_pd_offset_and_current_at_rest(tmp_path, capsys, integra
     assert off["offset_m"] == pytest.approx(x, rel=1e-4)
     assert off["current_a"] == pytest.approx((share - KS * x) / KI, rel=1e-4)
     assert d["amb_controller_offsets"]["m1x"]["offset_m"] == 0.0
+
+
+def test_check_says_when_the_static_offset_leaves_the_gap(capsys):
+    """ROSS's AMB example has ki kp = ks exactly (kp = i0/g0 = 1000): k_eq = ki kp - ks = 0, no
+    static stiffness, so any offset the solve gives is round-off over zero and far beyond the
+    1 mm gap: check must say so; the AMB Jeffcott's -m g / (2 k_eq) = -85.7 um is within its
+    0.5 mm gap and is printed plainly."""
+    from rotorsim.cli import main
+    assert main(["check", "rigs/amb_rotor_example.yaml"]) == 0
+    out = capsys.readouterr().out
+    offsets = [ln for ln in out.splitlines() if "off centre" in ln]
+    assert offsets and all("BEYOND the 1000 um" in ln for ln in offsets)
+    assert main(["check", "rigs/amb_jeffcott.yaml"]) == 0
+    out = capsys.readouterr().out
+    offsets = [ln for ln in out.splitlines() if "off centre" in ln]
+    assert offsets and not any("BEYOND" in ln for ln in offsets)

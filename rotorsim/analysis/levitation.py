@@ -67,9 +67,10 @@ def amb_static_loads(plant) -> dict | None:
 
 
 def controller_offsets(plant) -> dict | None:
-    """Per AMB axis, ``{offset_m, current_a}`` at rest under the rig's own controller (the
+    """Per AMB axis, ``{offset_m, current_a, room_m}`` at rest under the rig's own controller (the
     closed loop at ``s = 0``, gravity along -y): the station's displacement along the line
-    of action and the control current, ``gain u`` for the static command ``u``.  None
+    of action and the control current, ``gain u`` for the static command ``u``; ``room_m`` the
+    touchdown clearance (or the air gap) the offset must stay within (None if unknown).  None
     without a controller, or when the controller has integral action (a pole at ``s = 0``:
     no offset, the currents of :func:`amb_static_loads`)."""
     from ..plant.frequency import controller_on_actuators, solve
@@ -91,6 +92,12 @@ def controller_offsets(plant) -> dict | None:
     x = motions[0, :, 0].real
     if not (np.all(np.isfinite(command)) and np.all(np.isfinite(x))):
         return None
-    return {plant.actuators[i].name: {"offset_m": float(x[i]) + 0.0,
-                                      "current_a": float(plant.actuators[i].model.amplifier_gain * command[i]) + 0.0}
-            for i in ambs}
+    out = {}
+    for i in ambs:
+        model = plant.actuators[i].model
+        # the linearized force law holds within the gap; the touchdown clearance is nearer still
+        room = model.clearance if model.clearance is not None else (model.geometry or {}).get("gap")
+        out[plant.actuators[i].name] = {"offset_m": float(x[i]) + 0.0,
+                                        "current_a": float(model.amplifier_gain * command[i]) + 0.0,
+                                        "room_m": None if room is None else float(room)}
+    return out

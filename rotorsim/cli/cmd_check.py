@@ -129,8 +129,14 @@ def _amb_lines(data: dict) -> list[str]:
         lines.append(text)
         off = (data["amb_controller_offsets"] or {}).get(name)
         if off is not None and (off["offset_m"] or off["current_a"]):
-            lines.append(f"    with this controller (no integral action): off centre by {off['offset_m'] * 1e6:.4g} um"
-                         f" along its line of action, control current {off['current_a']:.4g} A")
+            text = (f"    with this controller (no integral action): off centre by {off['offset_m'] * 1e6:.4g} um"
+                    f" along its line of action, control current {off['current_a']:.4g} A")
+            room = off.get("room_m")
+            if room is not None and abs(off["offset_m"]) > room:
+                text += (f" -- BEYOND the {room * 1e6:.4g} um it has (touchdown clearance or air gap): the "
+                         "loop's static stiffness (ki gain g_s kp - ks) is too small to hold the rotor, "
+                         "and the linearized force law does not apply there")
+            lines.append(text)
     return lines
 
 
