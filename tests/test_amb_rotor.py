@@ -298,3 +298,11 @@ def test_check_says_when_the_static_offset_leaves_the_gap(capsys):
     out = capsys.readouterr().out
     offsets = [ln for ln in out.splitlines() if "off centre" in ln]
     assert offsets and not any("BEYOND" in ln for ln in offsets)
+
+
+def test_check_says_a_rotor_on_magnetic_bearings_alone_is_free_free_without_them(capsys):
+    # no bearings, no supports: "cannot become unstable without actuators" would mislead
+    from rotorsim.cli import main
+    assert main(["check", "rigs/amb_jeffcott.yaml"]) == 0
+    out = capsys.readouterr().out
+    assert "nothing holds the rotor (no bearings, no supports)" in out and "cannot become unstable" not in out

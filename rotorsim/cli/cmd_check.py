@@ -141,7 +141,11 @@ def _amb_lines(data: dict) -> list[str]:
 
 
 def _stability_lines(data: dict, path: str) -> list[str]:
-    if data["passive_without_actuators"]:
+    if data["passive_without_actuators"] and not data["bearings"] and not data["supports"]:
+        # nothing holds the rotor but its actuators: "cannot become unstable" would mislead
+        lines = ["  without actuators nothing holds the rotor (no bearings, no supports): it is free-free, "
+                 "its rigid-body modes at 0 Hz"]
+    elif data["passive_without_actuators"]:
         lines = ["  without actuators the rotor cannot become unstable at any speed (symmetric, "
                  "positive semi-definite bearing coefficients; no internal shaft damping)"]
     else:
