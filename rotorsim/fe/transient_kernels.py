@@ -55,6 +55,56 @@ def _limit_gap(U, x, limit, slew, v_prev, v_new, gap):
 
 
 @njit(cache=True)
+def _alpha_varies(alpha, alpha_f) -> bool:
+    """Whether the spin acceleration differs from the block's frozen one anywhere."""
+    for k in range(alpha.shape[0]):
+        if alpha[k] != alpha_f:
+            return True
+    return False
+
+
+@njit(cache=True)
+def _start_point(U, x, v, du0, v_out, C_out, y):
+    """The block's first point: the gap ``du0`` of the given applied commands ``v`` from the
+    demand ``U x``, and the first rows of ``v_out`` and ``y = C_out x``."""
+    for a in range(U.shape[0]):
+        c = 0.0
+        for i in range(x.shape[0]):
+            c += U[a, i] * x[i]
+        du0[a] = v[a] - c
+        v_out[0, a] = v[a]
+    _record_outputs(0, C_out, x, y)
+
+
+@njit(cache=True)
+def _record_outputs(k, C_out, x, y):
+    for j in range(C_out.shape[0]):
+        acc = 0.0
+        for i in range(x.shape[0]):
+            acc += C_out[j, i] * x[i]
+        y[k, j] = acc
+
+
+@njit(cache=True)
+def _end_step(k, U, x, limit, slew, v, v_pred, du0, v_out, C_out, y):
+    """After a step to time point ``k``: the applied commands (limits, :func:`_limit_gap`),
+    their gap ``du0`` for the next step, and row ``k`` of ``v_out`` and ``y``."""
+    _limit_gap(U, x, limit, slew, v, v_pred, du0)
+    for a in range(U.shape[0]):
+        v[a] = v_pred[a]
+        v_out[k, a] = v_pred[a]
+    _record_outputs(k, C_out, x, y)
+
+
+def applied_numpy(U, xs, v_prev, limit, slew):
+    """Plain twin of :func:`_limit_gap`: ``(v_new, gap)`` for the demand ``U xs``."""
+    c = U @ xs
+    w = np.where(slew > 0, np.clip(c, v_prev - slew, v_prev + slew), c)
+    w = np.clip(w, -limit, limit) if limit > 0 else w
+    return w, w - c
+
+
+@njit(cache=True)
 def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f, u, C_out, y, U, GBc,
                     limit, slew, v, v_out):
     """Advance ``len(omega) - 1`` steps from ``x``; write outputs ``y[k] = C_out x_k``.
@@ -68,7 +118,6 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f, 
     """
     n_steps = omega.shape[0] - 1
     N = x.shape[0]
-    p = C_out.shape[0]
     m = GB.shape[1]
     na = U.shape[0]
     x = x.copy()
@@ -78,21 +127,8 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f, 
     du1 = np.zeros(na)
     v_pred = np.zeros(na)
     xe = np.empty(N)
-    varying = False     # alpha constant over the block: its explicit term is zero
-    for k in range(omega.shape[0]):
-        if alpha[k] != alpha_f:
-            varying = True
-    for a in range(na):        # the applied commands given: their gap from the demand
-        c = 0.0
-        for i in range(N):
-            c += U[a, i] * x[i]
-        du0[a] = v[a] - c
-        v_out[0, a] = v[a]
-    for j in range(p):
-        acc = 0.0
-        for i in range(N):
-            acc += C_out[j, i] * x[i]
-        y[0, j] = acc
+    varying = _alpha_varies(alpha, alpha_f)     # alpha constant over the block: its term is zero
+    _start_point(U, x, v, du0, v_out, C_out, y)
     # The two N x N products of a step, Phi x and GE x (and GA x when alpha varies), as one
     # BLAS matrix-vector product of the stacked matrices; GE x_prev is the previous step's
     # GE x, so GE z = d0 GE x + d1 (2 GE x - GE x_prev) needs no second product.
@@ -127,15 +163,7 @@ def trapezoid_block(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f, 
         for i in range(N):
             x_prev[i] = x[i]
             x[i] = x_new[i]
-        _limit_gap(U, x, limit, slew, v, v_pred, du0)
-        for a in range(na):
-            v[a] = v_pred[a]
-            v_out[k + 1, a] = v_pred[a]
-        for j in range(p):
-            acc = 0.0
-            for i in range(N):
-                acc += C_out[j, i] * x[i]
-            y[k + 1, j] = acc
+        _end_step(k + 1, U, x, limit, slew, v, v_pred, du0, v_out, C_out, y)
     return x, x_prev
 
 
@@ -143,10 +171,7 @@ def trapezoid_block_numpy(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alp
                           limit, slew, v, v_out):
     """Plain twin of :func:`trapezoid_block`."""
     def applied(xs, v_prev):
-        c = U @ xs
-        w = np.where(slew > 0, np.clip(c, v_prev - slew, v_prev + slew), c)
-        w = np.clip(w, -limit, limit) if limit > 0 else w
-        return w, w - c
+        return applied_numpy(U, xs, v_prev, limit, slew)
 
     du0 = v - U @ x
     v_out[0] = v
@@ -201,7 +226,6 @@ def split_block(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks, Ad, o
     """
     n_steps = omega.shape[0] - 1
     N = x.shape[0]
-    p = C_out.shape[0]
     m = B.shape[1]
     na = U.shape[0]
     x = x.copy()
@@ -213,21 +237,8 @@ def split_block(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks, Ad, o
     r = np.empty(N)
     w = np.zeros(N)
     rp = np.empty(n_p)
-    varying = False
-    for k in range(omega.shape[0]):
-        if alpha[k] != alpha_f:
-            varying = True
-    for a in range(na):
-        c = 0.0
-        for i in range(N):
-            c += U[a, i] * x[i]
-        du0[a] = v[a] - c
-        v_out[0, a] = v[a]
-    for j in range(p):
-        acc = 0.0
-        for i in range(N):
-            acc += C_out[j, i] * x[i]
-        y[0, j] = acc
+    varying = _alpha_varies(alpha, alpha_f)     # alpha constant over the block: its term is zero
+    _start_point(U, x, v, du0, v_out, C_out, y)
     xp = np.ascontiguousarray(x_prev[:n_p])
     prev = np.dot(Ad, xp)
     prev_a = np.dot(E, xp) if varying else np.zeros(n_p)
@@ -275,15 +286,7 @@ def split_block(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks, Ad, o
             for j in range(t2.shape[0]):
                 acc -= W1[i - n_p, j] * t2[j]
             x[i] = 2.0 * acc - x_prev[i]
-        _limit_gap(U, x, limit, slew, v, v_pred, du0)
-        for a in range(na):
-            v[a] = v_pred[a]
-            v_out[k + 1, a] = v_pred[a]
-        for j in range(p):
-            acc = 0.0
-            for i in range(N):
-                acc += C_out[j, i] * x[i]
-            y[k + 1, j] = acc
+        _end_step(k + 1, U, x, limit, slew, v, v_pred, du0, v_out, C_out, y)
     return x, x_prev
 
 
@@ -297,10 +300,7 @@ def split_block_numpy(x, x_prev, n_p, Sinv, P1, P2, W1, Q2, first, size, blocks,
         Lcc_inv[j:j + s, j:j + s] = blk[:s, :s]
 
     def applied(xs, v_prev):
-        c = U @ xs
-        a = np.where(slew > 0, np.clip(c, v_prev - slew, v_prev + slew), c)
-        a = np.clip(a, -limit, limit) if limit > 0 else a
-        return a, a - c
+        return applied_numpy(U, xs, v_prev, limit, slew)
 
     du0 = v - U @ x
     v_out[0] = v

@@ -35,7 +35,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .transient_kernels import _limit_gap
+from .transient_kernels import _alpha_varies, _end_step, _limit_gap, _start_point, applied_numpy
 
 
 @njit(cache=True)
@@ -72,7 +72,6 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
     coefficients' difference from the band's at each time point."""
     n_steps = omega.shape[0] - 1
     N = x.shape[0]
-    p = C_out.shape[0]
     m = GB.shape[1]
     na = U.shape[0]
     nb = R.shape[1]
@@ -88,21 +87,8 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
     qz = np.empty(nq)
     f0 = np.empty(nb)
     f1 = np.empty(nb)
-    varying = False
-    for k in range(omega.shape[0]):
-        if alpha[k] != alpha_f:
-            varying = True
-    for a in range(na):
-        c = 0.0
-        for i in range(N):
-            c += U[a, i] * x[i]
-        du0[a] = v[a] - c
-        v_out[0, a] = v[a]
-    for j in range(p):
-        acc = 0.0
-        for i in range(N):
-            acc += C_out[j, i] * x[i]
-        y[0, j] = acc
+    varying = _alpha_varies(alpha, alpha_f)     # alpha constant over the block: its term is zero
+    _start_point(U, x, v, du0, v_out, C_out, y)
     nbk = 3 if varying else 2
     S = np.empty((nbk * N, N))
     S[:N] = Phi
@@ -170,15 +156,7 @@ def trapezoid_tables(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, alpha_f,
         for i in range(N):
             x_prev[i] = x[i]
             x[i] = x_new[i]
-        _limit_gap(U, x, limit, slew, v, v_pred, du0)
-        for a in range(na):
-            v[a] = v_pred[a]
-            v_out[k + 1, a] = v_pred[a]
-        for j in range(p):
-            acc = 0.0
-            for i in range(N):
-                acc += C_out[j, i] * x[i]
-            y[k + 1, j] = acc
+        _end_step(k + 1, U, x, limit, slew, v, v_pred, du0, v_out, C_out, y)
     return x, x_prev
 
 
@@ -186,10 +164,7 @@ def trapezoid_tables_numpy(x, x_prev, Phi, GB, GE, omega, omega_f, GA, alpha, al
                            limit, slew, v, v_out, R, Q, QR, D):
     """Plain twin of :func:`trapezoid_tables`."""
     def applied(xs, v_prev):
-        c = U @ xs
-        w = np.where(slew > 0, np.clip(c, v_prev - slew, v_prev + slew), c)
-        w = np.clip(w, -limit, limit) if limit > 0 else w
-        return w, w - c
+        return applied_numpy(U, xs, v_prev, limit, slew)
 
     du0 = v - U @ x
     v_out[0] = v
