@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..lti import StateSpace, resolvent_at
+from ..lti import StateSpace
 
 
 @dataclass(frozen=True, eq=False)
@@ -87,14 +87,6 @@ class SignalBlock:
     @property
     def output_ports(self) -> tuple:
         return tuple(f"{self.name}.{p}" for p in self.outputs)
-
-    def response(self, s) -> np.ndarray:
-        """``C (sI - A)^-1 B + D + E s`` at every ``s``: (len(s), n_out, n_in)."""
-        s = np.atleast_1d(np.asarray(s, complex))
-        out = self.D[None] + s[:, None, None] * self.E[None]
-        if self.n_states:
-            out = out + self.C[None] @ resolvent_at(s, self.A, self.B)
-        return out
 
 
 @dataclass(frozen=True)

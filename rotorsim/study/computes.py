@@ -43,18 +43,10 @@ def speeds_of(p: dict) -> np.ndarray:
     return np.linspace(float(p["from_rpm"]), float(p["to_rpm"]), int(p["points"]))
 
 
-def speeds(c) -> np.ndarray:
-    return speeds_of(c.params)
-
-
 def band_of(p: dict) -> float:
     """The least-damped search band: given, or the command line's rule (10 x the top speed, >= 1 kHz)."""
     given = p.get("max_frequency_hz")
     return float(given) if given is not None else max(1000.0, 10 * float(p["to_rpm"]) / 60)
-
-
-def stability_band_hz(c) -> float:
-    return band_of(c.params)
 
 
 def _sweep_columns(prefix, result) -> dict:
